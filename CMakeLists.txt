@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(hywave VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HYWAVE_BUILD_TESTS "Build the test suite" ON)
+option(HYWAVE_BUILD_BENCH "Build the benchmarks" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+
+# The library is the product: every physical module lives in hywave_core.
+file(GLOB_RECURSE HYWAVE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/hywave/*.cpp)
+add_library(hywave_core ${HYWAVE_CORE_SOURCES})
+add_library(hywave::core ALIAS hywave_core)
+target_include_directories(hywave_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(hywave_core PUBLIC HYWAVE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(hywave_core PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp)
+target_compile_options(hywave_core PRIVATE -Wall -Wextra -Wpedantic)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(hywave_core PRIVATE -O3)
+endif()
+
+add_executable(hywave app/main.cpp)
+target_link_libraries(hywave PRIVATE hywave::core CLI11::CLI11)
+target_compile_options(hywave PRIVATE -Wall -Wextra)
+
+if(HYWAVE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HYWAVE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

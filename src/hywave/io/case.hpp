@@ -1,0 +1,94 @@
+// The case: one plain struct tree holding everything a run needs, with every default filled in.
+// Loaded and validated once by io/case_loader; the rest of the library only reads it.
+// SI units throughout; lengths that scale with the particle spacing are given in units of l0
+// where the member's comment says so.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hywave/geometry/vec2.hpp"
+
+namespace hywave {
+
+struct FluidProperties {
+  double density = 1000.0;              ///< rho [kg/m^3]
+  double kinematic_viscosity = 1.0e-6;  ///< nu [m^2/s]
+};
+
+/// MPS model constants (Koshizuka & Oka 1996; Koshizuka et al. 1998).
+struct MpsParameters {
+  double re_number_density = 2.1;   ///< influence radius for n and the gradient [l0]
+  double re_laplacian = 4.0;        ///< influence radius for the Laplacian [l0]
+  double surface_threshold = 0.97;  ///< beta: free surface where n* < beta n0 [-]
+  double collision_distance = 0.5;  ///< particles closer than this are pushed apart [l0]
+  double collision_restitution = 0.2;  ///< restitution coefficient of that collision [-]
+};
+
+/// Pressure Poisson equation and its solver.
+struct PressureParameters {
+  std::string solver = "cg_jacobi";  ///< name in the pressure-solver registry
+  double tolerance = 1.0e-8;         ///< relative residual ||r||/||b|| at which the solve stops [-]
+  int max_iterations = 2000;         ///< solve fails beyond this many iterations [-]
+  double relaxation = 0.2;           ///< gamma: factor on the number-density source term [-]
+  double compressibility = 1.0e-8;   ///< alpha: artificial compressibility [1/Pa]
+  std::string negative = "clamp";    ///< "clamp": negative pressure set to zero; "allow"
+};
+
+struct TimeParameters {
+  double end = 1.0;              ///< simulated end time [s]
+  double dt = 0.0;               ///< fixed time step [s]; 0 selects the adaptive (CFL) step
+  double dt_max = 1.0e-3;        ///< upper bound of the adaptive step [s]
+  double cfl = 0.2;              ///< Courant number: dt <= cfl * l0 / u_max [-]
+  double output_interval = 0.05; ///< time between particle (VTU) frames [s]
+  double probe_interval = 0.01;  ///< time between probe samples [s]
+};
+
+/// A block of fluid: a closed polygon filled with particles on the lattice.
+struct FluidBlock {
+  std::string shape = "rectangle";  ///< "rectangle" or "polygon" (as written in the case)
+  std::vector<Vec2> polygon;        ///< vertices [m]; a rectangle is stored as its 4 corners
+  Vec2 velocity{0.0, 0.0};          ///< initial velocity [m/s]
+  int line = 0;                     ///< line of the block in the case file, for messages
+};
+
+/// A wall: a polyline on the solid's surface; wall and dummy layers are generated on its solid side.
+struct WallSpec {
+  std::vector<Vec2> points;          ///< polyline vertices [m]
+  bool closed = false;               ///< join the last point back to the first
+  std::string solid_side = "auto";   ///< "left", "right" (walking along the polyline) or "auto"
+  int layers = 0;                    ///< particle layers incl. the wall layer; 0: enough for re
+  int line = 0;                      ///< line of the wall in the case file, for messages
+};
+
+struct ProbeSpec {
+  std::string name;   ///< column name in probes.csv
+  std::string kind;   ///< "pressure" (at x,z), "elevation" (at x), "front" (surge front x)
+  double x = 0.0;     ///< [m]
+  double z = 0.0;     ///< [m] (pressure probes only)
+};
+
+struct LimitParameters {
+  double max_lost_fraction = 0.01;  ///< share of fluid particles that may leave before failing [-]
+  /// Domain outside which a particle counts as lost [m]; empty (x_min >= x_max) selects the
+  /// bounding box of walls and fluid, extended upward by its own height.
+  double x_min = 0.0, x_max = 0.0, z_min = 0.0, z_max = 0.0;
+};
+
+struct Case {
+  std::string source_file;  ///< path the case was loaded from
+  std::string name;         ///< case name, used in output headers
+  std::string description;
+  double spacing = 0.0;     ///< l0: particle spacing of the initial square lattice [m]
+  double gravity = 9.81;    ///< g: acceleration of gravity, acting in -z [m/s^2]
+  FluidProperties fluid;
+  MpsParameters mps;
+  PressureParameters pressure;
+  TimeParameters time;
+  std::vector<FluidBlock> fluid_blocks;
+  std::vector<WallSpec> walls;
+  std::vector<ProbeSpec> probes;
+  LimitParameters limits;
+  int threads = 0;          ///< OpenMP threads; 0: the machine's default
+};
+
+}  // namespace hywave

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test tier; ctest labels select them (ctest -L unit, -L verification, ...).
+function(hywave_test_tier tier timeout)
+  file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*.cpp)
+  if(NOT SOURCES)
+    return()
+  endif()
+  add_executable(hywave_${tier}_tests ${SOURCES})
+  target_link_libraries(hywave_${tier}_tests PRIVATE hywave::core GTest::gtest_main)
+  target_compile_definitions(hywave_${tier}_tests PRIVATE
+    HYWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HYWAVE_CLI="$<TARGET_FILE:hywave>")
+  gtest_discover_tests(hywave_${tier}_tests
+    PROPERTIES LABELS ${tier} TIMEOUT ${timeout}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hywave_test_tier(unit 120)
+hywave_test_tier(verification 900)
+hywave_test_tier(regression 900)
