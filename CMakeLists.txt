@@ -34,6 +34,8 @@ add_executable(hywave app/main.cpp)
 target_link_libraries(hywave PRIVATE hywave::core CLI11::CLI11)
 target_compile_options(hywave PRIVATE -Wall -Wextra)
 
+add_subdirectory(tools)
+
 if(HYWAVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
