@@ -19,13 +19,7 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
-                            const std::string& message) {
-    std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += key + ": ";
-    return s + message;
-  }
+                            const std::string& message);
   std::string file_;
   int line_;
   std::string key_;

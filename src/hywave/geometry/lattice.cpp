@@ -1,0 +1,121 @@
+#include "hywave/geometry/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "hywave/errors.hpp"
+#include "hywave/geometry/polygon.hpp"
+
+namespace hywave::geometry {
+
+int default_wall_layers(double re_number_density, double re_laplacian) {
+  // The wall row must see dummies out to re_n; the first fluid row (one spacing in front of the
+  // wall row) must see solid particles out to re_lap.
+  const double reach = std::max(re_number_density + 1.0, re_laplacian);
+  return static_cast<int>(std::ceil(reach - 1e-9));
+}
+
+namespace {
+
+struct LatticeIndex {
+  long i, j;
+  bool operator<(const LatticeIndex& o) const { return j != o.j ? j < o.j : i < o.i; }
+};
+
+Vec2 lattice_point(LatticeIndex k, double l0) { return {(k.i + 0.5) * l0, (k.j + 0.5) * l0}; }
+
+template <class F>
+void for_each_lattice_point_in_box(Vec2 lo, Vec2 hi, double l0, F f) {
+  const long i0 = static_cast<long>(std::floor(lo.x / l0 - 0.5)) - 1;
+  const long i1 = static_cast<long>(std::ceil(hi.x / l0 - 0.5)) + 1;
+  const long j0 = static_cast<long>(std::floor(lo.z / l0 - 0.5)) - 1;
+  const long j1 = static_cast<long>(std::ceil(hi.z / l0 - 0.5)) + 1;
+  for (long j = j0; j <= j1; ++j)
+    for (long i = i0; i <= i1; ++i) f(LatticeIndex{i, j});
+}
+
+void bounding_box(std::span<const Vec2> pts, Vec2& lo, Vec2& hi) {
+  lo = hi = pts[0];
+  for (Vec2 p : pts) {
+    lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)};
+  }
+}
+
+}  // namespace
+
+ParticleSet generate_particles(const Case& c) {
+  const double l0 = c.spacing;
+  // A point on the block's boundary belongs to it when its centre is inside by a hair; this keeps
+  // blocks whose edges fall on lattice lines from depending on rounding.
+  std::map<LatticeIndex, Kind> points;
+  std::vector<std::pair<LatticeIndex, Vec2>> fluid;  // lattice index and initial velocity
+
+  for (const FluidBlock& b : c.fluid_blocks) {
+    Vec2 lo, hi;
+    bounding_box(b.polygon, lo, hi);
+    std::size_t before = fluid.size();
+    for_each_lattice_point_in_box(lo, hi, l0, [&](LatticeIndex k) {
+      if (contains(b.polygon, lattice_point(k, l0)) && !points.count(k)) {
+        points[k] = Kind::Fluid;
+        fluid.push_back({k, b.velocity});
+      }
+    });
+    if (fluid.size() == before)
+      throw InputError(c.source_file, b.line, "geometry.fluid",
+                       "block holds no lattice point at spacing " + std::to_string(l0) +
+                           " m; make it larger than the spacing");
+  }
+
+  const int default_layers = default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const WallSpec& wall = c.walls[w];
+    const int layers = wall.layers > 0 ? wall.layers : default_layers;
+    const double band = layers * l0;
+
+    int solid_side = 0;
+    if (wall.solid_side == "left") solid_side = +1;
+    if (wall.solid_side == "right") solid_side = -1;
+    if (solid_side == 0) {
+      // Automatic: the solid is on the side away from the fluid next to the wall.
+      long left = 0, right = 0;
+      for (const auto& [k, v] : fluid) {
+        const auto d = distance_to_polyline(wall.points, wall.closed, lattice_point(k, l0));
+        if (d.beyond_end || d.distance > band + 4.0 * l0) continue;
+        (d.side > 0 ? left : right)++;
+      }
+      if (left == right)
+        throw InputError(c.source_file, wall.line, "geometry.walls[" + std::to_string(w) + "]",
+                         "cannot tell the solid side of this wall from the fluid next to it; "
+                         "set solid_side: left or right");
+      solid_side = left > right ? -1 : +1;
+    }
+
+    Vec2 lo, hi;
+    bounding_box(wall.points, lo, hi);
+    lo -= Vec2{band, band};
+    hi += Vec2{band, band};
+    for_each_lattice_point_in_box(lo, hi, l0, [&](LatticeIndex k) {
+      const auto d = distance_to_polyline(wall.points, wall.closed, lattice_point(k, l0));
+      if (d.beyond_end || d.side != solid_side) return;
+      if (d.distance <= 1e-9 * l0 || d.distance >= band - 1e-9 * l0) return;
+      const Kind kind = d.distance < l0 ? Kind::Wall : Kind::Dummy;
+      auto it = points.find(k);
+      if (it == points.end() || it->second == Kind::Fluid || (kind == Kind::Wall && it->second == Kind::Dummy))
+        points[k] = kind;
+    });
+  }
+
+  ParticleSet s;
+  std::map<LatticeIndex, Vec2> fluid_velocity(fluid.begin(), fluid.end());
+  for (const auto& [k, kind] : points) {
+    s.push_back(kind, lattice_point(k, l0));
+    if (kind == Kind::Fluid) s.velocity.back() = fluid_velocity[k];
+  }
+  if (s.count(Kind::Fluid) == 0)
+    throw InputError(c.source_file, 0, "geometry", "no fluid particle is left outside the walls");
+  return s;
+}
+
+}  // namespace hywave::geometry

@@ -1,0 +1,23 @@
+// Initial particle arrangement: fluid blocks and wall layers on one square lattice of spacing l0.
+//
+// Lattice points sit at cell centres ((i + 1/2) l0, (j + 1/2) l0). A wall polyline is the solid's
+// surface: the lattice points on its solid side within `layers` spacings become the wall layer
+// (first spacing, these take part in the pressure equation) and dummy layers behind it
+// (Koshizuka et al. 1998, sec. 2.4). Fluid fills the lattice points inside the fluid blocks that
+// are not solid. Because the wall row then lies l0/2 behind the polyline and the first fluid row
+// l0/2 in front of it, the polyline is where the fluid sees its wall.
+#pragma once
+#include "hywave/io/case.hpp"
+#include "hywave/particles/particle_set.hpp"
+
+namespace hywave::geometry {
+
+/// Layers needed behind a wall so that wall particles and the fluid next to them see a full
+/// neighbourhood for both influence radii (given in units of l0).
+int default_wall_layers(double re_number_density, double re_laplacian);
+
+/// Build the particles of a case. Throws InputError (naming the case file and the block's line)
+/// when a fluid block holds no particle or a wall's solid side cannot be decided.
+ParticleSet generate_particles(const Case& c);
+
+}  // namespace hywave::geometry

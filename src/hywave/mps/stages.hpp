@@ -1,0 +1,36 @@
+// The particle stages of one MPS time step (Koshizuka et al. 1998; seed Fig. 2), as free
+// functions that state what they read and write. Positions are advanced in place: after
+// explicit_step they hold r*, after pressure_correction r^{n+1}.
+#pragma once
+#include <vector>
+
+#include "hywave/io/case.hpp"
+#include "hywave/mps/kernel.hpp"
+#include "hywave/neighbors/neighbor_list.hpp"
+#include "hywave/particles/particle_set.hpp"
+
+namespace hywave::mps {
+
+/// u* = u^n + dt (g + nu lap u^n), r* = r^n + dt u* for fluid particles (seed Fig. 2, first line).
+/// Reads position, velocity, kind; writes velocity and position of fluid particles.
+/// `lap_scratch` is a reused buffer.
+void explicit_step(ParticleSet& s, const NeighborList& nl, const ReferenceValues& ref,
+                   double kinematic_viscosity, double gravity, double dt,
+                   std::vector<Vec2>& lap_scratch);
+
+/// Pairs of particles closer than `distance` that approach each other exchange momentum with
+/// restitution e (Lee et al. 2011's collision model for MPS); a wall counts as infinitely heavy.
+/// Reads position, velocity, kind; writes velocity and position (r += dt du) of fluid particles.
+void collisions(ParticleSet& s, const NeighborList& nl, double distance, double restitution,
+                double dt, std::vector<Vec2>& du_scratch);
+
+/// n_i at the current positions for every particle, counting all kinds (K&O 1996, eq. 4).
+void update_number_density(ParticleSet& s, const NeighborList& nl, double re_n);
+
+/// u^{n+1} = u* - dt/rho grad P, r^{n+1} = r* + dt (u^{n+1} - u*) for fluid particles, with the
+/// stabilised gradient of K&O 1996 eq. (13) (P_j - min_neighbourhood P). Dummies carry no pressure
+/// and are left out. Reads position, pressure, kind; writes velocity and position.
+void pressure_correction(ParticleSet& s, const NeighborList& nl, const ReferenceValues& ref,
+                         double density, double dt, std::vector<Vec2>& grad_scratch);
+
+}  // namespace hywave::mps

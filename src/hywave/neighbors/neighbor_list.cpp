@@ -1,0 +1,81 @@
+#include "hywave/neighbors/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hywave {
+
+void NeighborList::bin(std::span<const Vec2> pos, double cutoff) {
+  cutoff_ = cutoff;
+  const std::size_t n = pos.size();
+  Vec2 lo = n ? pos[0] : Vec2{}, hi = lo;
+  for (Vec2 p : pos) {
+    lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)};
+  }
+  origin_ = lo;
+  ncx_ = static_cast<long>((hi.x - lo.x) / cutoff) + 1;
+  ncz_ = static_cast<long>((hi.z - lo.z) / cutoff) + 1;
+  if (double(ncx_) * double(ncz_) > 4.0e8)
+    throw std::runtime_error("neighbour grid too large: particles spread over a huge domain");
+  const std::size_t ncell = static_cast<std::size_t>(ncx_ * ncz_);
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const long cx = std::min(ncx_ - 1, static_cast<long>((pos[i].x - lo.x) / cutoff));
+    const long cz = std::min(ncz_ - 1, static_cast<long>((pos[i].z - lo.z) / cutoff));
+    cell_of_[i] = static_cast<std::uint32_t>(cx + cz * ncx_);
+  }
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  sorted_.resize(n);
+  counts_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[counts_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+void NeighborList::compute_cell_order(std::span<const Vec2> pos, double cutoff) {
+  bin(pos, cutoff);
+  order_ = sorted_;
+}
+
+void NeighborList::build(std::span<const Vec2> pos, double cutoff) {
+  bin(pos, cutoff);
+  const std::size_t n = pos.size();
+  const double c2 = cutoff * cutoff;
+  offsets_.resize(n + 1);
+  counts_.resize(n);
+
+  // Visit the 3x3 block of cells around particle i; each row of three cells is one contiguous
+  // range of sorted_, so the candidates come in ascending cell order (deterministic).
+  auto for_each_candidate = [&](std::size_t i, auto&& f) {
+    const long c = cell_of_[i];
+    const long cx = c % ncx_, cz = c / ncx_;
+    const long x0 = std::max(0L, cx - 1), x1 = std::min(ncx_ - 1, cx + 1);
+    for (long z = std::max(0L, cz - 1); z <= std::min(ncz_ - 1, cz + 1); ++z) {
+      const std::uint32_t b = cell_start_[x0 + z * ncx_], e = cell_start_[x1 + z * ncx_ + 1];
+      for (std::uint32_t k = b; k < e; ++k) {
+        const std::uint32_t j = sorted_[k];
+        if (j != i && norm2(pos[j] - pos[i]) < c2) f(j);
+      }
+    }
+  };
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t cnt = 0;
+    for_each_candidate(i, [&](std::uint32_t) { ++cnt; });
+    counts_[i] = cnt;
+  }
+  offsets_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts_[i];
+  indices_.resize(offsets_[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = offsets_[i];
+    for_each_candidate(i, [&](std::uint32_t j) { indices_[k++] = j; });
+  }
+}
+
+}  // namespace hywave

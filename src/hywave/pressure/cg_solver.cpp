@@ -1,0 +1,82 @@
+// Preconditioned conjugate gradients (Hestenes & Stiefel 1952) with the Jacobi (diagonal)
+// preconditioner. Work vectors are kept between calls; all reductions are reproducible.
+#include <cmath>
+#include <stdexcept>
+
+#include "hywave/pressure/solver.hpp"
+#include "hywave/util/parallel.hpp"
+
+namespace hywave::pressure {
+
+namespace {
+
+class JacobiCg final : public PressureSolver {
+ public:
+  JacobiCg(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
+  std::string name() const override { return "cg_jacobi"; }
+
+  SolveInfo solve(const CsrMatrix& a, std::span<const double> b, std::span<double> x) override {
+    const std::size_t n = a.rows;
+    r_.resize(n), z_.resize(n), p_.resize(n), q_.resize(n), inv_diag_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double d = 0.0;
+      for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+        if (a.col[k] == i) d = a.val[k];
+      inv_diag_[i] = d > 0 ? 1.0 / d : 1.0;
+    }
+    SolveInfo info;
+    const double bnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return b[i] * b[i]; }));
+    if (n == 0 || bnorm == 0.0) {
+      for (std::size_t i = 0; i < n; ++i) x[i] = 0.0;
+      info.converged = true;
+      return info;
+    }
+    a.multiply(x, q_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      r_[i] = b[i] - q_[i];
+      z_[i] = inv_diag_[i] * r_[i];
+      p_[i] = z_[i];
+    }
+    double rz = par::sum(n, [&](std::size_t i) { return r_[i] * z_[i]; });
+    double rnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return r_[i] * r_[i]; }));
+    int it = 0;
+    while (rnorm > tol_ * bnorm && it < max_it_) {
+      a.multiply(p_, q_);
+      const double pq = par::sum(n, [&](std::size_t i) { return p_[i] * q_[i]; });
+      if (!(pq > 0.0)) break;  // breakdown: not positive definite, or NaN
+      const double alpha = rz / pq;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        x[i] += alpha * p_[i];
+        r_[i] -= alpha * q_[i];
+        z_[i] = inv_diag_[i] * r_[i];
+      }
+      const double rz_new = par::sum(n, [&](std::size_t i) { return r_[i] * z_[i]; });
+      rnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return r_[i] * r_[i]; }));
+      const double beta = rz_new / rz;
+      rz = rz_new;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+      ++it;
+    }
+    info.iterations = it;
+    info.relative_residual = rnorm / bnorm;
+    info.converged = std::isfinite(rnorm) && rnorm <= tol_ * bnorm;
+    return info;
+  }
+
+ private:
+  double tol_;
+  int max_it_;
+  std::vector<double> r_, z_, p_, q_, inv_diag_;
+};
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> make_jacobi_cg(double tolerance, int max_iterations) {
+  return std::make_unique<JacobiCg>(tolerance, max_iterations);
+}
+
+}  // namespace hywave::pressure

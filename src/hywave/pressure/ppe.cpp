@@ -1,0 +1,90 @@
+#include "hywave/pressure/ppe.hpp"
+
+#include <cmath>
+
+#include "hywave/mps/operators.hpp"
+
+namespace hywave::pressure {
+
+void detect_free_surface(ParticleSet& s, double n0, double beta) {
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    s.surface[i] = s.kind[i] != Kind::Dummy && s.number_density[i] < beta * n0;
+}
+
+void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
+                  const PressureParameters& p, double density, double dt, PpeSystem& sys) {
+  const std::size_t n = s.size();
+  sys.row_of.resize(n);
+  sys.particle_of.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool unknown = s.kind[i] != Kind::Dummy && !s.surface[i];
+    sys.row_of[i] = unknown ? static_cast<std::int32_t>(sys.particle_of.size()) : -1;
+    if (unknown) sys.particle_of.push_back(static_cast<std::uint32_t>(i));
+  }
+  const std::size_t rows = sys.particle_of.size();
+  CsrMatrix& a = sys.a;
+  a.rows = rows;
+  a.row_start.resize(rows + 1);
+  sys.b.resize(rows);
+  sys.x.resize(rows);
+
+  const double re2 = ref.re_lap * ref.re_lap;
+  const auto& pos = s.position;
+  // Pass 1: row lengths (diagonal + unknown neighbours inside re_lap).
+  a.row_start[0] = 0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t i = sys.particle_of[r];
+    std::uint32_t cnt = 1;
+    for (std::uint32_t j : nl.of(i))
+      if (sys.row_of[j] >= 0 && norm2(pos[j] - pos[i]) < re2) ++cnt;
+    a.row_start[r + 1] = cnt;
+  }
+  for (std::size_t r = 0; r < rows; ++r) a.row_start[r + 1] += a.row_start[r];
+  a.col.resize(a.row_start[rows]);
+  a.val.resize(a.row_start[rows]);
+
+  const double c = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap) / density;
+  const double inv_dt2 = 1.0 / (dt * dt);
+  const double compress = p.compressibility * inv_dt2;
+  const double source = p.relaxation * inv_dt2 / ref.n0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t i = sys.particle_of[r];
+    std::uint32_t k = a.row_start[r];
+    const std::uint32_t diag = k++;
+    double sum_w = 0.0;
+    for (std::uint32_t j : nl.of(i)) {
+      if (s.kind[j] == Kind::Dummy) continue;
+      const double r2 = norm2(pos[j] - pos[i]);
+      if (r2 >= re2) continue;
+      const double w = mps::weight(std::sqrt(r2), ref.re_lap);
+      sum_w += w;
+      if (sys.row_of[j] >= 0) {
+        a.col[k] = static_cast<std::uint32_t>(sys.row_of[j]);
+        a.val[k] = -c * w;
+        ++k;
+      }
+    }
+    a.col[diag] = static_cast<std::uint32_t>(r);
+    a.val[diag] = c * sum_w + compress;
+    sys.b[r] = source * (s.number_density[i] - ref.n0);
+    sys.x[r] = s.pressure[i];
+  }
+}
+
+void scatter_pressure(const PpeSystem& sys, const PressureParameters& p, ParticleSet& s) {
+  const std::size_t n = s.size();
+  const bool clamp = p.negative == "clamp";
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t r = sys.row_of[i];
+    double v = r >= 0 ? sys.x[r] : 0.0;
+    if (clamp && v < 0.0) v = 0.0;
+    s.pressure[i] = v;
+  }
+}
+
+}  // namespace hywave::pressure

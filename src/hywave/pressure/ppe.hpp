@@ -1,0 +1,45 @@
+// Free-surface detection and assembly of the pressure Poisson equation.
+//
+// Koshizuka et al. 1998, eq. (11) / seed eq. (3) and Fig. 2, with two common stabilising terms
+// (Ikeda et al. 2001; Tanaka & Masunaga 2010 use the same form): a relaxation factor gamma on the
+// source and an artificial compressibility alpha. Divided by -rho, for every particle i that
+// carries an unknown pressure (fluid or wall, not on the free surface):
+//
+//   (c / rho) sum_j w_ij (P_i - P_j) + (alpha / dt^2) P_i = gamma / dt^2 (n*_i - n0) / n0,
+//   c = 2d / (lambda n0_lap),
+//
+// with P_j = 0 on free-surface particles (Dirichlet) and dummy particles left out. The matrix is
+// symmetric positive definite (w_ij = w_ji), so conjugate gradients apply.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "hywave/io/case.hpp"
+#include "hywave/mps/kernel.hpp"
+#include "hywave/neighbors/neighbor_list.hpp"
+#include "hywave/particles/particle_set.hpp"
+#include "hywave/pressure/csr_matrix.hpp"
+
+namespace hywave::pressure {
+
+/// Flags fluid and wall particles with n* < beta n0 as free surface (K&O 1996, eq. 15).
+void detect_free_surface(ParticleSet& s, double n0, double beta);
+
+struct PpeSystem {
+  CsrMatrix a;
+  std::vector<double> b;                 ///< right-hand side [1/s^2]
+  std::vector<double> x;                 ///< solution / initial guess [Pa]
+  std::vector<std::int32_t> row_of;      ///< particle -> row, -1 if no unknown
+  std::vector<std::uint32_t> particle_of;  ///< row -> particle
+};
+
+/// Assemble the system into `sys`, reusing its buffers; x is seeded with the particles' current
+/// pressure (warm start).
+void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
+                  const PressureParameters& p, double density, double dt, PpeSystem& sys);
+
+/// Write the solution back: unknowns from x, surface particles 0, dummies 0; negative pressure
+/// clamped to zero when p.negative == "clamp".
+void scatter_pressure(const PpeSystem& sys, const PressureParameters& p, ParticleSet& s);
+
+}  // namespace hywave::pressure

@@ -1,0 +1,36 @@
+// Linear solvers for the pressure Poisson equation behind one small interface, chosen by name.
+#pragma once
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hywave/pressure/csr_matrix.hpp"
+
+namespace hywave::pressure {
+
+struct SolveInfo {
+  int iterations = 0;
+  double relative_residual = 0.0;  ///< ||b - A x|| / ||b||
+  bool converged = false;
+};
+
+/// Solves A x = b for a symmetric positive definite A; x holds the initial guess (warm start).
+class PressureSolver {
+ public:
+  virtual ~PressureSolver() = default;
+  virtual SolveInfo solve(const CsrMatrix& a, std::span<const double> b, std::span<double> x) = 0;
+  virtual std::string name() const = 0;
+};
+
+/// Names accepted by make_pressure_solver (the case key pressure.solver).
+std::vector<std::string> pressure_solver_names();
+
+/// Throws std::invalid_argument for an unknown name.
+std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& name, double tolerance,
+                                                     int max_iterations);
+
+/// The concrete solvers (one file each).
+std::unique_ptr<PressureSolver> make_jacobi_cg(double tolerance, int max_iterations);
+
+}  // namespace hywave::pressure

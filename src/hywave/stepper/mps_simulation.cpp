@@ -1,0 +1,170 @@
+#include "hywave/stepper/mps_simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "hywave/errors.hpp"
+#include "hywave/geometry/lattice.hpp"
+#include "hywave/mps/stages.hpp"
+
+namespace hywave {
+
+namespace {
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& acc) : acc_(acc), t0_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    acc_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  double& acc_;
+  std::chrono::steady_clock::time_point t0_;
+};
+}  // namespace
+
+MpsSimulation::MpsSimulation(const Case& c)
+    : case_(c),
+      ref_(mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian)),
+      particles_(geometry::generate_particles(c)),
+      solver_(pressure::make_pressure_solver(c.pressure.solver, c.pressure.tolerance,
+                                             c.pressure.max_iterations)) {
+  n_fluid_initial_ = particles_.count(Kind::Fluid);
+  skin_ = 0.5 * c.spacing;
+  cutoff_ = std::max(ref_.re_n, ref_.re_lap) + skin_;
+  domain_ = c.limits;
+  if (!(domain_.x_min < domain_.x_max && domain_.z_min < domain_.z_max)) {
+    Vec2 lo = particles_.position[0], hi = lo;
+    for (Vec2 p : particles_.position) {
+      lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)};
+    }
+    const double margin = 2.0 * c.spacing;
+    domain_.x_min = lo.x - margin;
+    domain_.x_max = hi.x + margin;
+    domain_.z_min = lo.z - margin;
+    domain_.z_max = hi.z + (hi.z - lo.z);  // room for splashes above the walls
+  }
+  refresh_neighbors();
+  mps::update_number_density(particles_, neighbors_, ref_.re_n);
+}
+
+double MpsSimulation::next_dt() const {
+  if (case_.time.dt > 0.0) return case_.time.dt;
+  const auto& v = particles_.velocity;
+  double u2 = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) u2 = std::max(u2, norm2(v[i]));
+  const double l0 = case_.spacing;
+  double dt = case_.time.dt_max;
+  if (u2 > 0.0) dt = std::min(dt, case_.time.cfl * l0 / std::sqrt(u2));
+  const double nu = case_.fluid.kinematic_viscosity;
+  if (nu > 0.0) dt = std::min(dt, 0.2 * l0 * l0 / nu);
+  if (last_dt_ > 0.0) dt = std::min(dt, 1.05 * last_dt_);
+  return dt;
+}
+
+void MpsSimulation::refresh_neighbors() {
+  if (!rebuild_) {
+    double max_d2 = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      max_d2 = std::max(max_d2, norm2(particles_.position[i] - built_at_[i]));
+    // Two particles may each move by half the skin before a pair can slip in unseen.
+    if (4.0 * max_d2 < skin_ * skin_) return;
+  }
+  ScopedTimer t(times_.neighbors);
+  neighbors_.compute_cell_order(particles_.position, cutoff_);
+  particles_.permute(neighbors_.order());
+  neighbors_.build(particles_.position, cutoff_);
+  built_at_ = particles_.position;
+  rebuild_ = false;
+}
+
+StepReport MpsSimulation::advance(double dt) {
+  StepReport rep;
+  rep.dt = dt;
+  ParticleSet& s = particles_;
+  const Case& c = case_;
+
+  refresh_neighbors();  // cell-sorted particles, list with skin
+  {
+    ScopedTimer t(times_.explicit_step);
+    mps::explicit_step(s, neighbors_, ref_, c.fluid.kinematic_viscosity, c.gravity, dt,
+                       scratch_vec_);  // u*, r*: gravity + viscosity
+    mps::collisions(s, neighbors_, c.mps.collision_distance * c.spacing,
+                    c.mps.collision_restitution, dt, scratch_vec_);  // too-close pairs
+    mps::update_number_density(s, neighbors_, ref_.re_n);            // n* at r*
+    pressure::detect_free_surface(s, ref_.n0, c.mps.surface_threshold);
+  }
+  {
+    ScopedTimer t(times_.ppe_assembly);
+    pressure::assemble_ppe(s, neighbors_, ref_, c.pressure, c.fluid.density, dt, ppe_);
+  }
+  {
+    ScopedTimer t(times_.ppe_solve);
+    const auto info = solver_->solve(ppe_.a, ppe_.b, ppe_.x);  // seed eq. (3)
+    rep.ppe_iterations = info.iterations;
+    rep.ppe_residual = info.relative_residual;
+    rep.ppe_converged = info.converged;
+    for (double v : ppe_.x)
+      if (!std::isfinite(v))
+        throw SimulationError(fmt::format(
+            "pressure solve produced a non-finite value at t = {:.6g} s (step {}); the run is "
+            "unstable, try a smaller time step (time.cfl or time.dt)",
+            time_, steps_ + 1));
+    pressure::scatter_pressure(ppe_, c.pressure, s);
+  }
+  {
+    ScopedTimer t(times_.correction);
+    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, dt, scratch_vec_);
+  }
+  time_ += dt;
+  ++steps_;
+  last_dt_ = dt;
+  rep.lost = remove_lost_particles();
+  return rep;
+}
+
+std::size_t MpsSimulation::remove_lost_particles() {
+  ParticleSet& s = particles_;
+  const std::size_t n = s.size();
+  lost_flag_.assign(n, 0);
+  std::size_t lost = 0;
+  std::size_t first = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 r = s.position[i];
+    const bool bad = !is_finite(r) || !is_finite(s.velocity[i]);
+    if (s.kind[i] != Kind::Fluid) {
+      if (bad)
+        throw SimulationError(fmt::format("{} particle {} has a non-finite state at t = {:.6g} s",
+                                          kind_name(s.kind[i]), s.id[i], time_));
+      continue;
+    }
+    const bool outside = r.x < domain_.x_min || r.x > domain_.x_max || r.z < domain_.z_min ||
+                         r.z > domain_.z_max;
+    if (bad || outside) {
+      lost_flag_[i] = 1;
+      if (first == n) first = i;
+      ++lost;
+    }
+  }
+  if (lost == 0) return 0;
+  lost_total_ += lost;
+  const double limit = case_.limits.max_lost_fraction * double(n_fluid_initial_);
+  if (double(lost_total_) > limit) {
+    const Vec2 r = s.position[first];
+    throw SimulationError(fmt::format(
+        "{} of {} fluid particles lost (limit {:.0f}, limits.max_lost_fraction = {}); at "
+        "t = {:.6g} s particle {} is at (x, z) = ({:.4g}, {:.4g}) m, outside the domain "
+        "x in [{:.4g}, {:.4g}], z in [{:.4g}, {:.4g}] m or not finite",
+        lost_total_, n_fluid_initial_, limit, case_.limits.max_lost_fraction, time_, s.id[first],
+        r.x, r.z, domain_.x_min, domain_.x_max, domain_.z_min, domain_.z_max));
+  }
+  s.remove_if(lost_flag_);
+  rebuild_ = true;
+  return lost;
+}
+
+}  // namespace hywave

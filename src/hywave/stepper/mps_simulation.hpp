@@ -1,0 +1,82 @@
+// The MPS time loop for one case: owns the particles and the reusable work buffers, and strings
+// the stages of seed Fig. 2 together, one line per physical stage.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hywave/io/case.hpp"
+#include "hywave/mps/kernel.hpp"
+#include "hywave/neighbors/neighbor_list.hpp"
+#include "hywave/particles/particle_set.hpp"
+#include "hywave/pressure/ppe.hpp"
+#include "hywave/pressure/solver.hpp"
+
+namespace hywave {
+
+/// Wall-clock seconds spent in each phase since the start of the run.
+struct PhaseTimes {
+  double neighbors = 0, explicit_step = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0,
+         output = 0;
+};
+
+struct StepReport {
+  double dt = 0.0;            ///< step taken [s]
+  int ppe_iterations = 0;
+  double ppe_residual = 0.0;  ///< relative residual reached
+  bool ppe_converged = true;
+  std::size_t lost = 0;       ///< fluid particles removed in this step
+};
+
+class MpsSimulation {
+ public:
+  /// Generates the particles; throws InputError for geometry the lattice cannot hold.
+  explicit MpsSimulation(const Case& c);
+
+  /// The step the case asks for at the present state: the fixed time.dt, or the CFL- and
+  /// viscosity-limited step, grown by at most 5% per step so the source term stays smooth.
+  double next_dt() const;
+
+  /// One step of seed Fig. 2. Throws SimulationError when the state becomes invalid.
+  StepReport advance(double dt);
+
+  const Case& case_def() const { return case_; }
+  const ParticleSet& particles() const { return particles_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const mps::ReferenceValues& reference() const { return ref_; }
+  const PhaseTimes& phase_times() const { return times_; }
+  PhaseTimes& phase_times() { return times_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  std::size_t lost_particles() const { return lost_total_; }
+  std::size_t initial_fluid_particles() const { return n_fluid_initial_; }
+  /// Fluid particles are lost when they leave this box [m].
+  const LimitParameters& domain() const { return domain_; }
+
+ private:
+  void refresh_neighbors();
+  std::size_t remove_lost_particles();
+
+  Case case_;
+  mps::ReferenceValues ref_;
+  ParticleSet particles_;
+  NeighborList neighbors_;
+  std::unique_ptr<pressure::PressureSolver> solver_;
+  pressure::PpeSystem ppe_;
+  PhaseTimes times_;
+  LimitParameters domain_;
+
+  double time_ = 0.0;
+  long steps_ = 0;
+  double last_dt_ = 0.0;
+  double cutoff_ = 0.0;  // neighbour-list radius: largest influence radius plus a skin [m]
+  double skin_ = 0.0;    // [m]
+  bool rebuild_ = true;
+  std::size_t lost_total_ = 0;
+  std::size_t n_fluid_initial_ = 0;
+  std::vector<Vec2> built_at_;  // positions when the neighbour list was built
+  std::vector<Vec2> scratch_vec_;
+  std::vector<std::uint8_t> lost_flag_;
+};
+
+}  // namespace hywave

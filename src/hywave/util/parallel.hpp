@@ -1,0 +1,31 @@
+// OpenMP helpers whose results do not depend on scheduling: sums are formed per fixed chunk and
+// combined in chunk order, so a run is bitwise reproducible for a given thread count.
+#pragma once
+#include <omp.h>
+
+#include <array>
+#include <cstddef>
+
+namespace hywave::par {
+
+/// sum_{i<n} f(i), reproducible for a given thread count.
+template <class F>
+double sum(std::size_t n, F f) {
+  constexpr int kMaxThreads = 256;
+  std::array<double, kMaxThreads> partial{};
+  const int nt = std::min(omp_get_max_threads(), kMaxThreads);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int T = omp_get_num_threads();
+    const std::size_t b = n * t / T, e = n * (t + 1) / T;
+    double s = 0.0;
+    for (std::size_t i = b; i < e; ++i) s += f(i);
+    partial[t] = s;
+  }
+  double total = 0.0;
+  for (int t = 0; t < nt; ++t) total += partial[t];
+  return total;
+}
+
+}  // namespace hywave::par
