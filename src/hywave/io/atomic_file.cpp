@@ -1,0 +1,138 @@
+// Atomic whole-file replacement with POSIX calls, and the CSV time-series writer built on it.
+#include "hywave/io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <iterator>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "hywave/errors.hpp"
+
+namespace hywave::io {
+namespace {
+
+[[noreturn]] void throw_io(const std::filesystem::path& p, std::string_view what, int err) {
+  throw IoError(fmt::format("{}: {}: {}", p.string(), what, std::generic_category().message(err)));
+}
+
+// Closes the descriptor and unlinks the temporary file unless released.
+class TempFile {
+ public:
+  TempFile(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+  int fd() const { return fd_; }
+  const std::string& path() const { return path_; }
+  // Close now, reporting the error (NFS and others report deferred write errors here).
+  int close() {
+    int rc = ::close(fd_);
+    fd_ = -1;
+    return rc;
+  }
+  void release() { path_.clear(); }
+
+ private:
+  int fd_;
+  std::string path_;
+};
+
+std::atomic<unsigned> temp_counter{0};
+
+TempFile create_temp(const std::filesystem::path& p) {
+  const std::string base = p.string() + fmt::format(".tmp.{}.", static_cast<long>(::getpid()));
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = base + std::to_string(temp_counter.fetch_add(1));
+    int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return TempFile(fd, std::move(name));
+    if (errno != EEXIST) throw_io(p, "cannot create temporary file", errno);
+  }
+  throw_io(p, "cannot create temporary file", EEXIST);
+}
+
+void write_all(int fd, std::string_view data, const std::filesystem::path& p) {
+  const char* ptr = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, ptr, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw_io(p, "write failed", errno);
+    }
+    ptr += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+void fsync_directory(const std::filesystem::path& p) {
+  std::filesystem::path dir = p.parent_path();
+  if (dir.empty()) dir = ".";
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw_io(p, "cannot open directory for fsync", errno);
+  int rc = ::fsync(fd);
+  int err = errno;
+  ::close(fd);
+  // Some file systems cannot fsync a directory; the rename is then as durable as they allow.
+  if (rc != 0 && err != EINVAL && err != ENOTSUP) throw_io(p, "fsync of directory failed", err);
+}
+
+void append_csv_field(std::string& out, std::string_view s) {
+  if (s.find_first_of(",\"\r\n") == std::string_view::npos) {
+    out += s;
+    return;
+  }
+  out += '"';
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+}  // namespace
+
+void write_file_atomic(const std::filesystem::path& p, std::string_view data) {
+  TempFile tmp = create_temp(p);
+  write_all(tmp.fd(), data, p);
+  if (::fsync(tmp.fd()) != 0) throw_io(p, "fsync failed", errno);
+  if (tmp.close() != 0) throw_io(p, "close failed", errno);
+  if (::rename(tmp.path().c_str(), p.c_str()) != 0) throw_io(p, "rename failed", errno);
+  tmp.release();
+  fsync_directory(p);
+}
+
+CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
+    : path_(std::move(path)), columns_(std::move(columns)) {
+  buffer_ += 't';
+  for (const std::string& c : columns_) {
+    buffer_ += ',';
+    append_csv_field(buffer_, c);
+  }
+  buffer_ += '\n';
+}
+
+void CsvWriter::add_row(double t, std::span<const double> values) {
+  if (values.size() != columns_.size()) {
+    throw std::invalid_argument(fmt::format("{}: row has {} values, the file has {} columns",
+                                            path_.string(), values.size(), columns_.size()));
+  }
+  auto out = std::back_inserter(buffer_);
+  fmt::format_to(out, "{}", t);
+  for (double v : values) fmt::format_to(out, ",{}", v);
+  buffer_ += '\n';
+  ++rows_;
+}
+
+void CsvWriter::flush() const { write_file_atomic(path_, buffer_); }
+
+}  // namespace hywave::io
