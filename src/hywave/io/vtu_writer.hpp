@@ -1,0 +1,50 @@
+// ParaView output of the particles: one VTK XML UnstructuredGrid (.vtu) per frame, with the
+// arrays in a raw binary appended section, and a .pvd collection that lists the frames in time.
+// The tank's (x, z) plane is written as the VTU's (x, y) plane, so ParaView's default 2D view
+// shows the tank upright.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hywave/particles/particle_set.hpp"
+
+namespace hywave::io {
+
+/// The .vtu file's contents for `s` at `time`. Points (x, z, 0) as Float64; one VTK_VERTEX cell
+/// per particle; point data velocity (u, w, 0), pressure, kind (UInt8), number_density,
+/// free_surface (UInt8), id (Int64); field data TIME. Appended raw data, UInt64 block headers,
+/// little endian. Throws std::invalid_argument when the arrays of `s` differ in size.
+std::string vtu_contents(const ParticleSet& s, double time);
+
+/// Write vtu_contents(s, time) to `p` with write_file_atomic. Throws IoError.
+void write_vtu(const std::filesystem::path& p, const ParticleSet& s, double time);
+
+/// A ParaView collection (.pvd) of frames, rewritten atomically each time a frame is added.
+class PvdWriter {
+ public:
+  struct Frame {
+    double time;
+    std::string file;  ///< relative to the collection's directory, '/' separated
+  };
+
+  /// Nothing is written until the first add_frame().
+  explicit PvdWriter(std::filesystem::path path);
+
+  /// Record that `vtu_file` (a path as given to write_vtu, absolute or relative to the current
+  /// directory) holds the frame at `time`, and rewrite the collection. Throws IoError.
+  void add_frame(double time, const std::filesystem::path& vtu_file);
+
+  /// The collection's text as it is written.
+  std::string contents() const;
+
+  const std::filesystem::path& path() const { return path_; }
+  const std::vector<Frame>& frames() const { return frames_; }
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path dir_;  ///< absolute, normalised directory of path_
+  std::vector<Frame> frames_;
+};
+
+}  // namespace hywave::io
