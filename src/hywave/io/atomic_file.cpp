@@ -2,6 +2,7 @@
 #include "hywave/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,8 +11,6 @@
 #include <iterator>
 #include <stdexcept>
 #include <system_error>
-
-#include <fmt/format.h>
 
 #include "hywave/errors.hpp"
 

@@ -1,11 +1,11 @@
 // JSON text generation for JsonObject.
 #include "hywave/io/json.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "hywave/io/atomic_file.hpp"
 
@@ -17,13 +17,27 @@ void append_quoted(std::string& out, std::string_view s) {
   for (char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (c < 0x20) {
           fmt::format_to(std::back_inserter(out), "\\u{:04x}", static_cast<unsigned>(c));
@@ -121,13 +135,27 @@ void JsonObject::write(std::string& out, int indent, int depth) const {
     append_quoted(out, m.key);
     out += pretty ? ": " : ":";
     switch (m.type) {
-      case Type::Null: out += "null"; break;
-      case Type::Number: fmt::format_to(it, "{}", m.number); break;
-      case Type::Integer: fmt::format_to(it, "{}", m.integer); break;
-      case Type::Unsigned: fmt::format_to(it, "{}", m.unsigned_integer); break;
-      case Type::String: append_quoted(out, m.text); break;
-      case Type::Bool: out += m.boolean ? "true" : "false"; break;
-      case Type::Object: m.object.front().write(out, indent, depth + 1); break;
+      case Type::Null:
+        out += "null";
+        break;
+      case Type::Number:
+        fmt::format_to(it, "{}", m.number);
+        break;
+      case Type::Integer:
+        fmt::format_to(it, "{}", m.integer);
+        break;
+      case Type::Unsigned:
+        fmt::format_to(it, "{}", m.unsigned_integer);
+        break;
+      case Type::String:
+        append_quoted(out, m.text);
+        break;
+      case Type::Bool:
+        out += m.boolean ? "true" : "false";
+        break;
+      case Type::Object:
+        m.object.front().write(out, indent, depth + 1);
+        break;
     }
   }
   if (pretty) {

@@ -7,9 +7,14 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace hywave::io {
+
+/// Integer types other than bool and std::int64_t, which have their own add() overloads.
+template <class T>
+concept OtherInteger = std::integral<T> && !std::same_as<T, bool> && !std::same_as<T, std::int64_t>;
 
 class JsonObject {
  public:
@@ -27,8 +32,7 @@ class JsonObject {
   JsonObject& add(std::string_view key, bool value);
   JsonObject& add(std::string_view key, JsonObject value);
   /// Any other integer type (int, std::size_t, ...); unsigned values above INT64_MAX are exact.
-  template <std::integral T>
-    requires(!std::same_as<T, bool> && !std::same_as<T, std::int64_t>)
+  template <OtherInteger T>
   JsonObject& add(std::string_view key, T value) {
     if constexpr (std::is_signed_v<T>) {
       return add(key, static_cast<std::int64_t>(value));

@@ -2,6 +2,8 @@
 // header whose array offsets are known in advance, then the raw blocks copied in with memcpy.
 #include "hywave/io/vtu_writer.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -9,8 +11,6 @@
 #include <iterator>
 #include <stdexcept>
 #include <string_view>
-
-#include <fmt/format.h>
 
 #include "hywave/io/atomic_file.hpp"
 
@@ -35,12 +35,23 @@ struct Block {
 void append_xml_attribute_text(std::string& out, std::string_view s) {
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
 }
@@ -49,16 +60,28 @@ void append_xml_attribute_text(std::string& out, std::string_view s) {
 
 std::string vtu_contents(const ParticleSet& s, double time) {
   const std::size_t n = s.size();
-  if (s.id.size() != n || s.kind.size() != n || s.velocity.size() != n ||
-      s.pressure.size() != n || s.number_density.size() != n || s.surface.size() != n) {
+  if (s.id.size() != n || s.kind.size() != n || s.velocity.size() != n || s.pressure.size() != n ||
+      s.number_density.size() != n || s.surface.size() != n) {
     throw std::invalid_argument("write_vtu: the particle arrays differ in size");
   }
   const std::uint64_t n64 = n;
 
   // Order here is the order of the blocks in the appended section: field data, point data,
   // points, cells.
-  enum { kTime, kVelocity, kPressure, kKind, kDensity, kSurface, kId, kPoints, kConn, kOffsets,
-         kTypes, kCount };
+  enum {
+    kTime,
+    kVelocity,
+    kPressure,
+    kKind,
+    kDensity,
+    kSurface,
+    kId,
+    kPoints,
+    kConn,
+    kOffsets,
+    kTypes,
+    kCount
+  };
   std::array<Block, kCount> b = {{
       {"TIME", "Float64", 1, 8},
       {"velocity", "Float64", 3, 24 * n64},
