@@ -1,6 +1,7 @@
 # Thin wrapper over CMake. `make demo` and `make test` are the two commands of the README.
 BUILD ?= build
 JOBS ?= $(shell nproc)
+DEMO_CASE ?= examples/dambreak.yaml
 CMAKE_FLAGS ?=
 DEPS := cmake g++ make libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libgtest-dev \
         libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib
@@ -19,7 +20,7 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	$(BUILD)/hywave run examples/demo.yaml -o out/demo
+	$(BUILD)/hywave run $(DEMO_CASE) -o out/demo
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE heavy

@@ -1,1 +1,122 @@
-int main() { return 0; }
+// hywave command-line interface: argument handling, progress display and error reporting only.
+// Everything else is the library (hywave::core).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fmt/format.h>
+#include <iostream>
+#include <omp.h>
+
+#include "hywave/errors.hpp"
+#include "hywave/io/case_loader.hpp"
+#include "hywave/stepper/runner.hpp"
+
+namespace {
+
+constexpr int kExitInput = 2;       // bad case file, override or arguments
+constexpr int kExitSimulation = 3;  // the run went unstable or failed
+constexpr int kExitIo = 4;          // output could not be written
+
+std::string human_seconds(double s) {
+  if (!(s >= 0)) return "?";
+  if (s < 60) return fmt::format("{:.0f}s", s);
+  if (s < 3600) return fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
+  return fmt::format("{:.0f}h{:02.0f}m", std::floor(s / 3600), std::fmod(s, 3600) / 60);
+}
+
+class ProgressDisplay {
+ public:
+  ProgressDisplay() : tty_(isatty(fileno(stderr))) {}
+  void operator()(const hywave::Progress& p) {
+    const std::string line = fmt::format(
+        "t = {:.4f} / {:.4g} s  step {}  {} particles  PPE {} it  {:.2f} ms/step  ETA {}", p.time,
+        p.end_time, p.steps, p.particles, p.ppe_iterations, 1e3 * p.seconds_per_step,
+        human_seconds(p.eta_seconds));
+    if (tty_) {
+      if (p.steps % 10 == 0 || p.output_frame) std::fprintf(stderr, "\r%s\033[K", line.c_str());
+    } else if (p.output_frame) {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+  }
+  void finish() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool tty_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hywave: a 2D hybrid particle (MPS) and boundary element numerical wave tank"};
+  app.set_version_flag("--version", std::string("hywave ") + HYWAVE_VERSION);
+  app.require_subcommand(1);
+
+  std::string case_file, outdir;
+  double end_time = -1.0;
+  int threads = 0;
+  std::vector<std::string> overrides;
+
+  auto* run = app.add_subcommand("run", "Run a case and write its results to OUTDIR");
+  run->add_option("case", case_file, "Case file (YAML)")->required();
+  run->add_option("-o,--output", outdir, "Output folder (default: out/<case name>)");
+  run->add_option("--end-time", end_time, "Simulated end time [s], overrides time.end");
+  run->add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
+  run->add_option("--set", overrides, "Override a case key: key.path=value (repeatable)");
+
+  auto* check = app.add_subcommand("check", "Validate a case and print what the run would be");
+  check->add_option("case", case_file, "Case file (YAML)")->required();
+  check->add_option("--set", overrides, "Override a case key: key.path=value (repeatable)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitInput;
+  }
+
+  try {
+    if (end_time >= 0.0) overrides.push_back(fmt::format("time.end={}", end_time));
+    if (threads > 0) overrides.push_back(fmt::format("threads={}", threads));
+    const hywave::Case c = hywave::load_case(case_file, overrides);
+    if (c.threads > 0) omp_set_num_threads(c.threads);
+
+    if (*check) {
+      const auto e = hywave::estimate_case(c);
+      std::cout << hywave::resolved_case_yaml(c) << "\n";
+      fmt::print("# particles: {} fluid, {} wall, {} dummy, {} total\n", e.fluid, e.wall,
+                 e.dummy, e.fluid + e.wall + e.dummy);
+      fmt::print("# n0 = {:.6g} (re = {} m), n0_laplacian = {:.6g}, lambda = {:.6g} m^2 (re = {} m)\n",
+                 e.ref.n0, e.ref.re_n, e.ref.n0_lap, e.ref.lambda, e.ref.re_lap);
+      fmt::print("# time step: {}; first step {:.3g} s, about {:.0f} steps\n",
+                 c.time.dt > 0 ? "fixed" : "adaptive (CFL)", e.first_dt, e.estimated_steps);
+      fmt::print("# estimated wall time: {} on {} thread(s)\n", human_seconds(e.estimated_seconds),
+                 omp_get_max_threads());
+      return 0;
+    }
+
+    hywave::RunOptions opt;
+    opt.outdir = outdir.empty() ? std::filesystem::path("out") / c.name : outdir;
+    ProgressDisplay progress;
+    opt.on_progress = [&](const hywave::Progress& p) { progress(p); };
+    const auto result = hywave::run_case(c, opt);
+    progress.finish();
+    if (!result.completed) {
+      std::cerr << "hywave: run failed: " << result.message << "\n"
+                << "hywave: partial results and summary in " << opt.outdir.string() << "\n";
+      return kExitSimulation;
+    }
+    std::cout << "hywave: " << result.message << "; output in " << opt.outdir.string() << "\n";
+    return 0;
+  } catch (const hywave::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInput;
+  } catch (const hywave::IoError& e) {
+    std::cerr << "hywave: " << e.what() << "\n";
+    return kExitIo;
+  } catch (const std::exception& e) {
+    std::cerr << "hywave: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

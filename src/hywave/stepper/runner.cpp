@@ -1,0 +1,208 @@
+#include "hywave/stepper/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <omp.h>
+
+#include <fmt/format.h>
+
+#include "hywave/errors.hpp"
+#include "hywave/io/atomic_file.hpp"
+#include "hywave/io/case_loader.hpp"
+#include "hywave/io/json.hpp"
+#include "hywave/io/vtu_writer.hpp"
+#include "hywave/probes/probes.hpp"
+
+namespace hywave {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct RunStats {
+  double wall_s = 0.0;
+  double dt_sum = 0.0, dt_min = 0.0, dt_max = 0.0;
+  long ppe_iterations = 0;
+  long ppe_unconverged = 0;
+  double ppe_worst_residual = 0.0;
+};
+
+io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunStats& st,
+                            const std::string& status, const std::string& message) {
+  const ParticleSet& p = sim.particles();
+  const long steps = sim.steps();
+  const PhaseTimes& ph = sim.phase_times();
+  io::JsonObject counts;
+  counts.add("fluid", p.count(Kind::Fluid))
+      .add("wall", p.count(Kind::Wall))
+      .add("dummy", p.count(Kind::Dummy))
+      .add("total", p.size());
+  io::JsonObject phases;
+  phases.add("neighbors", ph.neighbors)
+      .add("explicit", ph.explicit_step)
+      .add("ppe_assembly", ph.ppe_assembly)
+      .add("ppe_solve", ph.ppe_solve)
+      .add("correction", ph.correction)
+      .add("output", ph.output);
+  io::JsonObject ref;
+  ref.add("n0", sim.reference().n0)
+      .add("n0_laplacian", sim.reference().n0_lap)
+      .add("lambda", sim.reference().lambda);
+  io::JsonObject o;
+  o.add("status", status)
+      .add("message", message)
+      .add("case", c.name)
+      .add("hywave_version", HYWAVE_VERSION)
+      .add("threads", static_cast<std::int64_t>(omp_get_max_threads()))
+      .add("n_particles", std::move(counts))
+      .add("n_steps", static_cast<std::int64_t>(steps))
+      .add("t_end", sim.time())
+      .add("dt", steps ? st.dt_sum / steps : 0.0)
+      .add("dt_min", st.dt_min)
+      .add("dt_max", st.dt_max)
+      .add("wall_time_s", st.wall_s)
+      .add("us_per_particle_step",
+           steps && p.size() ? 1e6 * st.wall_s / (double(steps) * double(p.size())) : 0.0)
+      .add("phases_s", std::move(phases))
+      .add("ppe_iterations_mean", steps ? double(st.ppe_iterations) / steps : 0.0)
+      .add("ppe_unconverged_steps", static_cast<std::int64_t>(st.ppe_unconverged))
+      .add("ppe_worst_residual", st.ppe_worst_residual)
+      .add("lost_particles", sim.lost_particles())
+      .add("reference", std::move(ref));
+  return o;
+}
+
+}  // namespace
+
+RunResult run_case(const Case& c, const RunOptions& options) {
+  if (c.threads > 0) omp_set_num_threads(c.threads);
+  MpsSimulation sim(c);  // may throw InputError before anything is written
+  const probes::ProbeSet probe_set(c.probes, sim.reference());
+
+  const auto& out = options.outdir;
+  std::error_code ec;
+  std::filesystem::create_directories(out / "frames", ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create output folder: {}", out.string(), ec.message()));
+  io::write_file_atomic(out / "case.yaml", resolved_case_yaml(c));
+  io::write_file_atomic(out / "probes.json", probe_set.definitions_json());
+
+  io::CsvWriter probe_csv(out / "probes.csv", probe_set.names());
+  io::PvdWriter pvd(out / "particles.pvd");
+  std::vector<double> values;
+  RunStats st;
+  const auto t_start = Clock::now();
+  int frame = 0;
+
+  auto write_frame = [&] {
+    const auto t0 = Clock::now();
+    const std::string name = fmt::format("frames/particles_{:06d}.vtu", frame++);
+    io::write_vtu(out / name, sim.particles(), sim.time());
+    pvd.add_frame(sim.time(), out / name);
+    probe_csv.flush();
+    sim.phase_times().output += seconds_since(t0);
+  };
+  auto sample_probes = [&] {
+    const auto t0 = Clock::now();
+    probe_set.sample(sim.particles(), values);
+    probe_csv.add_row(sim.time(), values);
+    sim.phase_times().output += seconds_since(t0);
+  };
+  auto write_summary = [&](const std::string& status, const std::string& message) {
+    st.wall_s = seconds_since(t_start);
+    io::write_json_file(out / "summary.json", summary_json(c, sim, st, status, message));
+  };
+
+  const double t_end = c.time.end;
+  const double eps = 1e-9 * std::max(1.0, t_end);
+  double next_frame = c.time.output_interval, next_probe = c.time.probe_interval;
+  try {
+    sample_probes();
+    write_frame();
+    while (sim.time() < t_end - eps) {
+      const double dt = std::min(sim.next_dt(), std::max(t_end - sim.time(), 1e-12));
+      const StepReport rep = sim.advance(dt);
+      st.dt_sum += rep.dt;
+      st.dt_min = st.dt_min > 0 ? std::min(st.dt_min, rep.dt) : rep.dt;
+      st.dt_max = std::max(st.dt_max, rep.dt);
+      st.ppe_iterations += rep.ppe_iterations;
+      if (!rep.ppe_converged) {
+        ++st.ppe_unconverged;
+        st.ppe_worst_residual = std::max(st.ppe_worst_residual, rep.ppe_residual);
+      }
+      const bool last = sim.time() >= t_end - eps;
+      if (sim.time() >= next_probe - eps || last) {
+        sample_probes();
+        while (next_probe <= sim.time() + eps) next_probe += c.time.probe_interval;
+      }
+      bool framed = false;
+      if (sim.time() >= next_frame - eps || last) {
+        write_frame();
+        framed = true;
+        while (next_frame <= sim.time() + eps) next_frame += c.time.output_interval;
+      }
+      if (options.on_progress) {
+        Progress pr;
+        pr.time = sim.time();
+        pr.end_time = t_end;
+        pr.steps = sim.steps();
+        pr.particles = sim.particles().size();
+        pr.ppe_iterations = rep.ppe_iterations;
+        const double wall = seconds_since(t_start);
+        pr.seconds_per_step = wall / double(sim.steps());
+        pr.eta_seconds = sim.time() > 0 ? wall * (t_end - sim.time()) / sim.time() : 0.0;
+        pr.output_frame = framed;
+        options.on_progress(pr);
+      }
+    }
+  } catch (const SimulationError& e) {
+    // Keep what the run produced so far, then report.
+    try {
+      probe_csv.flush();
+    } catch (const IoError&) {
+    }
+    write_summary("failed", e.what());
+    return {false, e.what(), out / "summary.json"};
+  }
+  const std::string msg =
+      st.ppe_unconverged
+          ? fmt::format("completed; the pressure solve missed its tolerance in {} steps (worst "
+                        "relative residual {:.2e})",
+                        st.ppe_unconverged, st.ppe_worst_residual)
+          : "completed";
+  write_summary("completed", msg);
+  return {true, msg, out / "summary.json"};
+}
+
+CaseEstimate estimate_case(const Case& c) {
+  MpsSimulation sim(c);
+  CaseEstimate e;
+  e.fluid = sim.particles().count(Kind::Fluid);
+  e.wall = sim.particles().count(Kind::Wall);
+  e.dummy = sim.particles().count(Kind::Dummy);
+  e.ref = sim.reference();
+  e.first_dt = sim.next_dt();
+  // Free-surface flows reach speeds of order sqrt(2 g H); the CFL limit then sets the step.
+  double z_lo = sim.particles().position[0].z, z_hi = z_lo;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().kind[i] == Kind::Fluid) {
+      z_lo = std::min(z_lo, sim.particles().position[i].z);
+      z_hi = std::max(z_hi, sim.particles().position[i].z);
+    }
+  double dt = c.time.dt;
+  if (dt <= 0.0) {
+    const double u = std::sqrt(2.0 * c.gravity * std::max(z_hi - z_lo, c.spacing));
+    dt = std::min(c.time.dt_max, c.time.cfl * c.spacing / std::max(u, 1e-12));
+  }
+  e.estimated_steps = c.time.end / dt;
+  // Time a few steps of this case on this machine and scale.
+  const auto t0 = Clock::now();
+  const int probe_steps = 3;
+  for (int k = 0; k < probe_steps; ++k) sim.advance(sim.next_dt());
+  e.estimated_seconds = seconds_since(t0) / probe_steps * e.estimated_steps;
+  return e;
+}
+
+}  // namespace hywave

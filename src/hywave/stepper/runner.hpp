@@ -1,0 +1,51 @@
+// A whole run: the time loop around MpsSimulation, with output frames, probes, a progress
+// callback and a summary that is written whatever happens.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "hywave/io/case.hpp"
+#include "hywave/stepper/mps_simulation.hpp"
+
+namespace hywave {
+
+struct Progress {
+  double time = 0.0;            ///< simulated time reached [s]
+  double end_time = 0.0;        ///< [s]
+  long steps = 0;
+  std::size_t particles = 0;
+  int ppe_iterations = 0;       ///< of the last step
+  double seconds_per_step = 0;  ///< wall time, running mean over the run [s]
+  double eta_seconds = 0;       ///< estimated wall time left [s]
+  bool output_frame = false;    ///< true when this step wrote a frame
+};
+
+struct RunOptions {
+  std::filesystem::path outdir = "out";
+  std::function<void(const Progress&)> on_progress;  ///< called after every step
+};
+
+struct RunResult {
+  bool completed = false;
+  std::string message;
+  std::filesystem::path summary_file;
+};
+
+/// Validated case in, results on disk. The simulation is built before anything is written, so
+/// geometry errors (InputError) leave the output folder untouched; a simulation that fails
+/// (SimulationError) still writes summary.json with status "failed" and returns completed=false.
+RunResult run_case(const Case& c, const RunOptions& options);
+
+/// Summary of what `hywave check` prints: particle counts, reference values, first time step and
+/// a cost estimate.
+struct CaseEstimate {
+  std::size_t fluid = 0, wall = 0, dummy = 0;
+  mps::ReferenceValues ref;
+  double first_dt = 0.0;   ///< [s]
+  double estimated_steps = 0.0;
+  double estimated_seconds = 0.0;  ///< wall time from a few timed steps, times the steps [s]
+};
+CaseEstimate estimate_case(const Case& c);
+
+}  // namespace hywave
