@@ -25,6 +25,7 @@ struct Result {
   double h_max;
   double err_flux;
   double err_u;
+  double err_flux_interior;
 };
 
 hywave::bem::BoundaryMesh make_mesh(double lx, double h, double d, int n_interface) {
@@ -40,16 +41,20 @@ Result run_case(double lx, double h, double d, int m, int n_interface) {
   Eigen::VectorXd phi(x.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) phi(i) = std::cos(k * x(i)) * std::cosh(k * (h - d));
   solver.solve(phi);
+  double err_in = 0.0;
   double err = 0.0, err_u = 0.0, scale = k * std::sinh(k * (h - d));
   double scale_u = k * std::cosh(k * (h - d));
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double q_exact = k * std::cos(k * x(i)) * std::sinh(k * (h - d));
     const double u_exact = -k * std::sin(k * x(i)) * std::cosh(k * (h - d));
     err = std::max(err, std::abs(solver.interface_flux()(i) - q_exact));
+    if (x(i) >= 0.1 * lx && x(i) <= 0.9 * lx) {
+      err_in = std::max(err_in, std::abs(solver.interface_flux()(i) - q_exact));
+    }
     err_u = std::max(err_u, std::abs(solver.interface_u()(i) - u_exact));
   }
   return {static_cast<int>(solver.mesh().size()), solver.mesh().max_length(), err / scale,
-          err_u / scale_u};
+          err_u / scale_u, err_in / scale};
 }
 
 }  // namespace
@@ -60,27 +65,29 @@ int main(int argc, char** argv) {
   const double d = argc > 3 ? std::atof(argv[3]) : 0.15;
   const std::vector<int> n_interface = {25, 50, 100, 200, 400, 800};
 
-  std::printf("### BEM lower region: interface flux convergence (constant elements)\n\n");
+  std::printf("### BEM lower region: interface flux convergence (linear elements)\n\n");
   std::printf("phi = cos(kx) cosh(k(z+h)), k = m pi / Lx, Lx = %g m, h = %g m, d = %g m. "
-              "Errors are max over interface midpoints, relative to the amplitude of the exact "
+              "Errors are max over interface nodes (all, and interior: 0.1 Lx <= x <= 0.9 Lx), relative to the amplitude of the exact "
               "field (k sinh(k(h-d)) for dphi/dz, k cosh(k(h-d)) for dphi/dx).\n\n",
               lx, h, d);
   for (int m = 1; m <= 3; ++m) {
     std::printf("m = %d (k = %.6g 1/m)\n\n", m, m * kPi / lx);
     std::printf("| elements | interface elements | h_max [m] | max rel. error dphi/dz | order | "
-                "max rel. error dphi/dx | order |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
+                "interior max rel. error dphi/dz | order | max rel. error dphi/dx | order |\n");
+    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     Result prev{};
     for (std::size_t i = 0; i < n_interface.size(); ++i) {
       const Result r = run_case(lx, h, d, m, n_interface[i]);
       if (i == 0) {
-        std::printf("| %d | %d | %.4g | %.3e | - | %.3e | - |\n", r.n_elements, n_interface[i],
-                    r.h_max, r.err_flux, r.err_u);
+        std::printf("| %d | %d | %.4g | %.3e | - | %.3e | - | %.3e | - |\n", r.n_elements,
+                    n_interface[i], r.h_max, r.err_flux, r.err_flux_interior, r.err_u);
       } else {
         const double lh = std::log(prev.h_max / r.h_max);
-        std::printf("| %d | %d | %.4g | %.3e | %.2f | %.3e | %.2f |\n", r.n_elements,
-                    n_interface[i], r.h_max, r.err_flux, std::log(prev.err_flux / r.err_flux) / lh,
-                    r.err_u, std::log(prev.err_u / r.err_u) / lh);
+        std::printf("| %d | %d | %.4g | %.3e | %.2f | %.3e | %.2f | %.3e | %.2f |\n",
+                    r.n_elements, n_interface[i], r.h_max, r.err_flux,
+                    std::log(prev.err_flux / r.err_flux) / lh, r.err_flux_interior,
+                    std::log(prev.err_flux_interior / r.err_flux_interior) / lh, r.err_u,
+                    std::log(prev.err_u / r.err_u) / lh);
       }
       prev = r;
     }

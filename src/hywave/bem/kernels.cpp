@@ -67,6 +67,23 @@ double integrate_g(Vec2 xi, Vec2 p0, Vec2 p1) { return integrate_element(xi, p0,
 
 double integrate_dgdn(Vec2 xi, Vec2 p0, Vec2 p1) { return integrate_element(xi, p0, p1).dgdn; }
 
+LinearElementIntegrals integrate_element_linear(Vec2 xi, Vec2 p0, Vec2 p1) {
+  const Local g = local_geometry(xi, p0, p1);
+  const double i0 = xlogx_safe(g.b, g.r1) - xlogx_safe(g.a, g.r0) - g.len + g.eta * g.theta;
+  // I1 = [r^2 ln r / 2 - s^2 / 4]_a^b  (r^2 ln r = r * (r ln r) -> 0 as r -> 0).
+  const double i1 = 0.5 * (g.r1 * xlogx_safe(g.r1, g.r1) - g.r0 * xlogx_safe(g.r0, g.r0)) -
+                    0.25 * (g.b * g.b - g.a * g.a);
+  // J1 = eta ln(r1 / r0); zero when eta = 0 (also when xi is an end node).
+  const double j1 = g.eta == 0.0 || g.on_element ? 0.0 : g.eta * std::log(g.r1 / g.r0);
+  const double c = -kInv2Pi / g.len;
+  LinearElementIntegrals out;
+  out.g0 = c * (g.b * i0 - i1);
+  out.g1 = c * (i1 - g.a * i0);
+  out.dgdn0 = c * (g.b * g.theta - j1);
+  out.dgdn1 = c * (j1 - g.a * g.theta);
+  return out;
+}
+
 ElementGradients integrate_element_gradients(Vec2 xi, Vec2 p0, Vec2 p1) {
   const Local g = local_geometry(xi, p0, p1);
   ElementGradients out;

@@ -23,6 +23,14 @@
 // element, the Cauchy principal value vanishes) and
 //   int G = -(1 / 2 pi) [b ln|b| - b - a ln|a| + a]  -> -(L / 2 pi) (ln(L / 2) - 1) at the midpoint
 // (Brebbia & Dominguez eq. 3.26 for the constant element).
+//
+// Linear elements (Brebbia & Dominguez ch. 3.3; Katsikadelis ch. 4): shape functions
+// N0 = (b - s) / L, N1 = (s - a) / L need in addition the first moments
+//   I1 = int s ln r ds = [r^2 ln r / 2 - s^2 / 4]_a^b,   J1 = int s eta / r^2 ds = eta ln(r1 / r0),
+// so that int G N0 = -(1/2pi)(b I0 - I1)/L, int G N1 = -(1/2pi)(I1 - a I0)/L with I0 = int ln r,
+// and int F N0 = -(1/2pi)(b theta - J1)/L, int F N1 = -(1/2pi)(J1 - a theta)/L. When xi is an
+// end node of the element (r0 or r1 = 0) the limits r^2 ln r -> 0, s ln r -> 0 are taken, and
+// eta = 0 makes the F integrals vanish: both singular cases are exact, no quadrature.
 #pragma once
 #include "hywave/geometry/vec2.hpp"
 
@@ -48,6 +56,13 @@ struct ElementIntegrals {
   double dgdn = 0.0;  ///< int dG/dn dGamma
 };
 ElementIntegrals integrate_element(Vec2 xi, Vec2 p0, Vec2 p1);
+
+/// Integrals of G and dG/dn weighted by the linear shape functions N0 (1 at p0) and N1 (1 at p1).
+struct LinearElementIntegrals {
+  double g0 = 0.0, g1 = 0.0;        ///< int G N0, int G N1
+  double dgdn0 = 0.0, dgdn1 = 0.0;  ///< int dG/dn N0, int dG/dn N1
+};
+LinearElementIntegrals integrate_element_linear(Vec2 xi, Vec2 p0, Vec2 p1);
 
 /// Gradients with respect to the collocation point xi of the two element integrals, for the
 /// representation formula grad phi(xi) = sum_j [q_j grad(int G) - phi_j grad(int F)]. Valid for

@@ -42,85 +42,142 @@ double lagrange_cubic(std::span<const double> x, std::span<const double> f, doub
   return result;
 }
 
+void LowerRegionSolver::build_nodes() {
+  const int ne = static_cast<int>(mesh_.size());
+  double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
+  for (const auto& e : mesh_.elements()) {
+    for (Vec2 p : {e.p0, e.p1}) {
+      xmin = std::min(xmin, p.x);
+      xmax = std::max(xmax, p.x);
+      zmin = std::min(zmin, p.z);
+      zmax = std::max(zmax, p.z);
+    }
+  }
+  region_size_ = std::max(xmax - xmin, zmax - zmin);
+  const double tol = 1e-9 * region_size_;
+  // Merge coincident end points into nodes (O(E * nodes), done once).
+  auto find_or_add = [&](Vec2 p) {
+    for (std::size_t i = 0; i < node_pos_.size(); ++i) {
+      if (norm(node_pos_[i] - p) <= tol) return static_cast<int>(i);
+    }
+    node_pos_.push_back(p);
+    return static_cast<int>(node_pos_.size()) - 1;
+  };
+  elem_nodes_.resize(ne);
+  std::vector<int> starts, ends;
+  for (int e = 0; e < ne; ++e) {
+    elem_nodes_[e] = {find_or_add(mesh_[e].p0), find_or_add(mesh_[e].p1)};
+    if (elem_nodes_[e][0] == elem_nodes_[e][1]) {
+      throw std::invalid_argument("bem::LowerRegionSolver: element shorter than the tolerance");
+    }
+  }
+  starts.assign(node_pos_.size(), 0);
+  ends.assign(node_pos_.size(), 0);
+  for (const auto& en : elem_nodes_) {
+    ++starts[en[0]];
+    ++ends[en[1]];
+  }
+  for (std::size_t i = 0; i < node_pos_.size(); ++i) {
+    if (starts[i] != 1 || ends[i] != 1) {
+      throw std::invalid_argument(
+          "bem::LowerRegionSolver: the mesh is not a single closed, consistently oriented polygon");
+    }
+  }
+}
+
 LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh)) {
   const auto t_assembly = std::chrono::steady_clock::now();
-  const int n = static_cast<int>(mesh_.size());
+  const int ne = static_cast<int>(mesh_.size());
+  if (ne < 3) throw std::invalid_argument("bem::LowerRegionSolver: fewer than 3 elements");
+  build_nodes();
+  const int n = n_nodes();
 
-  // Interface elements sorted by midpoint x; all other elements are Neumann.
-  interface_elements_ = mesh_.indices(Tag::Interface);
-  if (interface_elements_.empty()) {
+  // Classify: a node touched by an interface element is a Dirichlet (interface) node.
+  std::vector<char> is_interface(n, 0);
+  bool any_interface = false;
+  wall_element_slot_.assign(ne, -1);
+  for (int e = 0; e < ne; ++e) {
+    const Element& el = mesh_[e];
+    if (el.tag == Tag::Interface) {
+      if (std::abs(el.normal.x) > 1e-12 || el.normal.z < 0.0) {
+        throw std::invalid_argument(
+            "bem::LowerRegionSolver: interface elements must be horizontal with outward normal +z");
+      }
+      is_interface[elem_nodes_[e][0]] = is_interface[elem_nodes_[e][1]] = 1;
+      any_interface = true;
+    } else {
+      wall_element_slot_[e] = static_cast<int>(wall_elements_.size());
+      wall_elements_.push_back(e);
+    }
+  }
+  if (!any_interface) {
     throw std::invalid_argument("bem::LowerRegionSolver: mesh has no interface element");
   }
-  for (int i : interface_elements_) {
-    const Element& e = mesh_[i];
-    if (std::abs(e.normal.x) > 1e-12 || e.normal.z < 0.0) {
-      throw std::invalid_argument(
-          "bem::LowerRegionSolver: interface elements must be horizontal with outward normal +z");
-    }
-  }
-  std::stable_sort(interface_elements_.begin(), interface_elements_.end(),
-                   [this](int a, int b) { return mesh_[a].midpoint.x < mesh_[b].midpoint.x; });
-  for (int i = 0; i < n; ++i) {
-    if (mesh_[i].tag != Tag::Interface) wall_elements_.push_back(i);
-  }
+  for (int i = 0; i < n; ++i) (is_interface[i] ? interface_nodes_ : wall_nodes_).push_back(i);
+  std::stable_sort(interface_nodes_.begin(), interface_nodes_.end(),
+                   [this](int a, int b) { return node_pos_[a].x < node_pos_[b].x; });
   const int ni = n_interface();
-  slot_of_element_.assign(n, -1);
-  for (int k = 0; k < ni; ++k) slot_of_element_[interface_elements_[k]] = k;
-  for (int k = 0; k < n_walls(); ++k) slot_of_element_[wall_elements_[k]] = ni + k;
-
+  const int nq = n_walls();
+  slot_of_node_.assign(n, -1);
+  for (int k = 0; k < ni; ++k) slot_of_node_[interface_nodes_[k]] = k;
+  for (int k = 0; k < n_wall_nodes(); ++k) slot_of_node_[wall_nodes_[k]] = ni + k;
   interface_x_.resize(ni);
-  x_min_ = mesh_[interface_elements_.front()].midpoint.x;
-  x_max_ = x_min_;
-  for (int k = 0; k < ni; ++k) {
-    const Element& e = mesh_[interface_elements_[k]];
-    interface_x_(k) = e.midpoint.x;
-    x_min_ = std::min({x_min_, e.p0.x, e.p1.x});
-    x_max_ = std::max({x_max_, e.p0.x, e.p1.x});
-  }
+  for (int k = 0; k < ni; ++k) interface_x_(k) = node_pos_[interface_nodes_[k]].x;
+  x_min_ = interface_x_(0);
+  x_max_ = interface_x_(ni - 1);
 
-  // Assembly, column by column (element j), directly into M and B:
-  //   Dirichlet j (slot k): M(:,k) = -G(:,j),  B(:,k) = -(H(:,j) + c I(:,j))
-  //   Neumann j (slot k):   M(:,k) = H(:,j) + c I(:,j),  B(:,k) = G(:,j)
-  Eigen::MatrixXd system(n, n);
-  rhs_operator_.resize(n, n);
+  // Assembly. Row i = collocation at node i. H is dense (node x node); the G terms go straight
+  // into M (interface q unknown) or B (prescribed wall q).
+  Eigen::MatrixXd h_mat = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n, n);
+  rhs_operator_ = Eigen::MatrixXd::Zero(n, ni + nq);
 #pragma omp parallel for schedule(static)
-  for (int j = 0; j < n; ++j) {
-    const Element& ej = mesh_[j];
-    const int k = slot_of_element_[j];
-    const bool dirichlet = ej.tag == Tag::Interface;
-    for (int i = 0; i < n; ++i) {
-      const ElementIntegrals in = integrate_element(mesh_[i].midpoint, ej.p0, ej.p1);
-      const double a = in.dgdn + (i == j ? 0.5 : 0.0);
-      if (dirichlet) {
-        system(i, k) = -in.g;
-        rhs_operator_(i, k) = -a;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 xi = node_pos_[i];
+    for (int e = 0; e < ne; ++e) {
+      const Element& el = mesh_[e];
+      const auto [n0, n1] = elem_nodes_[e];
+      const LinearElementIntegrals in = integrate_element_linear(xi, el.p0, el.p1);
+      h_mat(i, n0) += in.dgdn0;
+      h_mat(i, n1) += in.dgdn1;
+      const int k = wall_element_slot_[e];
+      if (k < 0) {  // interface element: q unknown at its two (interface) nodes
+        system(i, slot_of_node_[n0]) -= in.g0;
+        system(i, slot_of_node_[n1]) -= in.g1;
       } else {
-        system(i, k) = a;
-        rhs_operator_(i, k) = in.g;
+        rhs_operator_(i, ni + 2 * k) += in.g0;
+        rhs_operator_(i, ni + 2 * k + 1) += in.g1;
+      }
+    }
+    // c_i + H_ii from the constant-potential identity: c_i + sum_j H_ij = 0.
+    h_mat(i, i) = 0.0;
+    h_mat(i, i) = -h_mat.row(i).sum();
+    for (int j = 0; j < n; ++j) {
+      const int s = slot_of_node_[j];
+      if (s < ni) {
+        rhs_operator_(i, s) -= h_mat(i, j);
+      } else {
+        system(i, s) += h_mat(i, j);
       }
     }
   }
 
-  // Differentiation weights for u = dphi/dx on the (possibly non-uniform) midpoints:
-  // Lagrange 3-point derivative at x_c with stencil x_f, x_f+1, x_f+2 (second order).
-  du_weights_.resize(ni, 3);
-  du_first_.resize(ni);
-  for (int c = 0; c < ni; ++c) {
-    if (ni < 3) {
-      du_first_(c) = 0;
-      du_weights_.row(c).setZero();
-      if (ni == 2) {
-        const double h = interface_x_(1) - interface_x_(0);
-        du_weights_(c, 0) = -1.0 / h;
-        du_weights_(c, 1) = 1.0 / h;
-      }
-      continue;
+  // Differentiation weights for u = dphi/dx on the (possibly non-uniform) interface nodes:
+  // derivative of the 3-point Lagrange interpolant at x_c (second order).
+  du_weights_.setZero(ni, 3);
+  du_first_.setZero(ni);
+  if (ni == 2) {
+    const double hx = interface_x_(1) - interface_x_(0);
+    for (int c = 0; c < 2; ++c) {
+      du_weights_(c, 0) = -1.0 / hx;
+      du_weights_(c, 1) = 1.0 / hx;
     }
+  }
+  for (int c = 0; ni >= 3 && c < ni; ++c) {
     const int f = std::clamp(c - 1, 0, ni - 3);
     du_first_(c) = f;
     const double xc = interface_x_(c);
     for (int a = 0; a < 3; ++a) {
-      // d/dx of the Lagrange basis l_a at xc.
       const double xa = interface_x_(f + a);
       double denom = 1.0;
       for (int b = 0; b < 3; ++b) {
@@ -142,28 +199,41 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
 
   const auto t_factor = std::chrono::steady_clock::now();
   lu_.compute(system);
-  rcond_ = lu_.rcond();
   factorization_s_ = seconds_since(t_factor);
+  rcond_ = lu_.rcond();
   if (!(rcond_ > 1e-14)) {
     throw SimulationError("bem::LowerRegionSolver: singular BEM system (rcond = " +
                           std::to_string(rcond_) + ")");
   }
 
-  known_.setZero(n);
+  known_.setZero(ni + nq);
   rhs_.setZero(n);
   unknown_.setZero(n);
   q_interface_.setZero(ni);
-  phi_walls_.setZero(n_walls());
-  phi_all_.setZero(n);
-  q_all_.setZero(n);
-  u_mid_.setZero(ni);
-  w_mid_.setZero(ni);
+  phi_walls_.setZero(n_wall_nodes());
+  phi_nodes_.setZero(n);
+  q_ends_.setZero(2 * ne);
+  u_nodes_.setZero(ni);
+  w_nodes_.setZero(ni);
 }
 
 std::vector<int> LowerRegionSolver::wall_slots(Tag t) const {
   std::vector<int> out;
-  for (int k = 0; k < n_walls(); ++k) {
-    if (mesh_[wall_elements_[k]].tag == t) out.push_back(k);
+  for (std::size_t k = 0; k < wall_elements_.size(); ++k) {
+    if (mesh_[wall_elements_[k]].tag == t) {
+      out.push_back(static_cast<int>(2 * k));
+      out.push_back(static_cast<int>(2 * k + 1));
+    }
+  }
+  return out;
+}
+
+std::vector<Vec2> LowerRegionSolver::wall_slot_points() const {
+  std::vector<Vec2> out;
+  out.reserve(n_walls());
+  for (int e : wall_elements_) {
+    out.push_back(mesh_[e].p0);
+    out.push_back(mesh_[e].p1);
   }
   return out;
 }
@@ -189,7 +259,6 @@ void LowerRegionSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& phi_inter
 
 void LowerRegionSolver::back_substitute() {
   const int ni = n_interface();
-  const int nw = n_walls();
   // rhs = B k;  P M = L U  =>  x = U^-1 L^-1 P rhs. All buffers are preallocated.
   rhs_.noalias() = rhs_operator_ * known_;
   const auto& perm = lu_.permutationP().indices();
@@ -197,27 +266,28 @@ void LowerRegionSolver::back_substitute() {
   lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(unknown_);
   lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(unknown_);
   q_interface_ = unknown_.head(ni);
-  phi_walls_ = unknown_.tail(nw);
-  for (int k = 0; k < ni; ++k) {
-    phi_all_(interface_elements_[k]) = known_(k);
-    q_all_(interface_elements_[k]) = q_interface_(k);
-  }
-  for (int k = 0; k < nw; ++k) {
-    phi_all_(wall_elements_[k]) = phi_walls_(k);
-    q_all_(wall_elements_[k]) = known_(ni + k);
+  phi_walls_ = unknown_.tail(n_wall_nodes());
+  for (int k = 0; k < ni; ++k) phi_nodes_(interface_nodes_[k]) = known_(k);
+  for (int k = 0; k < n_wall_nodes(); ++k) phi_nodes_(wall_nodes_[k]) = phi_walls_(k);
+  for (int e = 0; e < static_cast<int>(mesh_.size()); ++e) {
+    const int k = wall_element_slot_[e];
+    for (int a = 0; a < 2; ++a) {
+      q_ends_(2 * e + a) = k < 0 ? q_interface_(slot_of_node_[elem_nodes_[e][a]])
+                                 : known_(ni + 2 * k + a);
+    }
   }
   compute_interface_velocity();
 }
 
 void LowerRegionSolver::compute_interface_velocity() {
   const int ni = n_interface();
+  const int m = std::min(ni, 3);
   for (int c = 0; c < ni; ++c) {
     const int f = du_first_(c);
     double u = 0.0;
-    const int m = std::min(ni, 3);
-    for (int a = 0; a < m; ++a) u += du_weights_(c, a) * phi_all_(interface_elements_[f + a]);
-    u_mid_(c) = u;
-    w_mid_(c) = q_interface_(c);  // outward normal of the lower region on the interface is +z
+    for (int a = 0; a < m; ++a) u += du_weights_(c, a) * known_(f + a);
+    u_nodes_(c) = u;
+    w_nodes_(c) = q_interface_(c);  // outward normal of the lower region on the interface is +z
   }
 }
 
@@ -225,8 +295,8 @@ Vec2 LowerRegionSolver::interface_velocity_at(double x) const {
   const double xq = std::clamp(x, x_min_, x_max_);
   const auto n = static_cast<std::size_t>(n_interface());
   const std::span<const double> xs(interface_x_.data(), n);
-  return Vec2(lagrange_cubic(xs, std::span<const double>(u_mid_.data(), n), xq),
-              lagrange_cubic(xs, std::span<const double>(w_mid_.data(), n), xq));
+  return Vec2(lagrange_cubic(xs, std::span<const double>(u_nodes_.data(), n), xq),
+              lagrange_cubic(xs, std::span<const double>(w_nodes_.data(), n), xq));
 }
 
 void LowerRegionSolver::interface_velocity_at(std::span<const double> x,
@@ -239,22 +309,21 @@ void LowerRegionSolver::interface_velocity_at(std::span<const double> x,
 
 double LowerRegionSolver::potential_at(Vec2 p) const {
   double phi = 0.0;
-  for (std::size_t j = 0; j < mesh_.size(); ++j) {
-    const Element& e = mesh_[j];
-    const ElementIntegrals in = integrate_element(p, e.p0, e.p1);
-    phi += q_all_(j) * in.g - phi_all_(j) * in.dgdn;
+  for (std::size_t e = 0; e < mesh_.size(); ++e) {
+    const Element& el = mesh_[e];
+    const LinearElementIntegrals in = integrate_element_linear(p, el.p0, el.p1);
+    phi += q_ends_(2 * e) * in.g0 + q_ends_(2 * e + 1) * in.g1 -
+           phi_nodes_(elem_nodes_[e][0]) * in.dgdn0 - phi_nodes_(elem_nodes_[e][1]) * in.dgdn1;
   }
   return phi;
 }
 
 Vec2 LowerRegionSolver::gradient_at(Vec2 p) const {
-  Vec2 grad;
-  for (std::size_t j = 0; j < mesh_.size(); ++j) {
-    const Element& e = mesh_[j];
-    const ElementGradients gr = integrate_element_gradients(p, e.p0, e.p1);
-    grad += gr.g * q_all_(j) - gr.dgdn * phi_all_(j);
-  }
-  return grad;
+  const double hstep = 1e-6 * region_size_;
+  return Vec2((potential_at(p + Vec2(hstep, 0.0)) - potential_at(p - Vec2(hstep, 0.0))) /
+                  (2.0 * hstep),
+              (potential_at(p + Vec2(0.0, hstep)) - potential_at(p - Vec2(0.0, hstep))) /
+                  (2.0 * hstep));
 }
 
 }  // namespace hywave::bem

@@ -5,22 +5,30 @@
 // are built and the linear system is factorized once; each time step the particle region gives
 // phi on the interface z = -d (Dirichlet) and the BEM returns the interface velocity u_I.
 //
-// Discretization: constant elements, collocation at element midpoints (Brebbia & Dominguez,
-// "Boundary Elements: An Introductory Course", ch. 3). At each midpoint xi_i, with the convention
-// of kernels.hpp,
-//   (1/2) phi_i + sum_j H_ij phi_j = sum_j G_ij q_j,
-//   H_ij = int_{Gamma_j} dG/dn dGamma,  G_ij = int_{Gamma_j} G dGamma   (exact integrals),
-// q = dphi/dn with the OUTWARD normal of the lower region. Midpoints are never corners, so
-// c = 1/2 always and corners need no special treatment (constant elements have no corner node;
-// the flux may jump freely there). Unknowns: q on interface (Dirichlet) elements, phi on wall and
-// bottom (Neumann) elements. Reordered, the system is M x = B k with k = [phi_I; q_W] the known
-// data and x = [q_I; phi_W]. M is LU-factorized once (partial pivoting); B is kept, so a step is
-// one mat-vec B k plus two triangular solves, O(N^2), without allocation.
+// Discretization: continuous LINEAR elements, collocation at the nodes (element end points;
+// Brebbia & Dominguez, "Boundary Elements: An Introductory Course", ch. 3.3). At each node xi_i,
+// with the convention of kernels.hpp,
+//   c_i phi_i + sum_j H_ij phi_j = sum_e sum_{a=0,1} G_iea q_ea,
+//   H_ij = sum over elements of int dG/dn N_a,  G_iea = int_e G N_a   (exact integrals),
+// q = dphi/dn with the OUTWARD normal of the lower region. phi is continuous (one value per
+// node); q is stored per element end, so it may jump at corners. Corners: c_i + H_ii is taken
+// from the constant-potential (rigid-body) identity c_i + sum_j H_ij = 0 (Brebbia & Dominguez
+// sec. 3.5), which gives c = 1/4 at the 90-degree corners without computing angles. A corner
+// between the interface and a wall is a Dirichlet node: its phi is known, the unknown is the
+// interface-side flux; the wall-side flux there is prescribed. A wall/bottom corner has phi
+// unknown and both fluxes prescribed. So unknowns = nodes, no double nodes are needed.
+// Unknowns: q at interface (Dirichlet) nodes, phi at wall and bottom (Neumann) nodes. Reordered,
+// the system is M x = B k with k = [phi_I; q_W] the known data and x = [q_I; phi_W]. M is
+// LU-factorized once (partial pivoting); B is kept, so a step is one mat-vec B k plus two
+// triangular solves, O(N^2), without allocation.
 //
-// Accuracy: constant elements interpolate the boundary data to O(h); for the smooth fields of
-// the tests the midpoint flux error is observed to converge at O(h^2) (midpoint collocation
-// super-convergence; see tests/verification/test_bem_convergence.cpp and tools/bem_convergence).
+// Accuracy: linear elements interpolate phi and q to O(h^2); the interface flux converges at
+// O(h^2) in the max norm for smooth fields (see tests/verification/test_bem_convergence.cpp
+// and tools/bem_convergence). Constant elements were tried first and dropped: they leave an
+// O(1) flux error on the elements next to the corners, where the piecewise-constant potential
+// of the adjacent wall has unbalanced jumps (see git history).
 #pragma once
+#include <array>
 #include <span>
 #include <vector>
 
@@ -33,31 +41,44 @@ namespace hywave::bem {
 
 class LowerRegionSolver {
  public:
-  /// Assembles and factorizes. The interface elements (Tag::Interface) must be horizontal with
-  /// outward normal +z (a lower region below the interface); all other elements are Neumann.
-  /// Throws std::invalid_argument on such a mesh error, SimulationError if the system is singular.
+  /// Assembles and factorizes. The mesh must be a closed polygon (element end points shared);
+  /// the interface elements (Tag::Interface) must be horizontal with outward normal +z; all other
+  /// elements are Neumann. Throws std::invalid_argument on such a mesh error, SimulationError if
+  /// the system is singular.
   explicit LowerRegionSolver(BoundaryMesh mesh);
 
   const BoundaryMesh& mesh() const { return mesh_; }
-  int n_interface() const { return static_cast<int>(interface_elements_.size()); }
-  int n_walls() const { return static_cast<int>(wall_elements_.size()); }
+  int n_nodes() const { return static_cast<int>(node_pos_.size()); }
+  /// Number of interface nodes (interface elements + 1, corner nodes included).
+  int n_interface() const { return static_cast<int>(interface_nodes_.size()); }
+  /// Number of Neumann nodes (wall and bottom nodes that are not interface nodes).
+  int n_wall_nodes() const { return static_cast<int>(wall_nodes_.size()); }
+  /// Number of prescribed wall fluxes: 2 per Neumann element (at p0 and at p1).
+  int n_walls() const { return 2 * static_cast<int>(wall_elements_.size()); }
 
-  /// Mesh indices of the interface elements, sorted by increasing midpoint x. Entry k of
-  /// phi_interface / interface_flux() / interface_u() / interface_w() belongs to element
-  /// interface_elements()[k].
-  const std::vector<int>& interface_elements() const { return interface_elements_; }
-  /// Midpoint x of the interface elements (increasing).
+  /// Node positions; node i is the collocation point of row i.
+  const std::vector<Vec2>& node_positions() const { return node_pos_; }
+  /// Node indices (n0, n1) of element e (its p0 and p1).
+  std::array<int, 2> element_nodes(int e) const { return elem_nodes_[e]; }
+  /// Node indices of the interface nodes, sorted by increasing x; entry k of phi_interface /
+  /// interface_flux() / interface_u() / interface_w() belongs to node interface_nodes()[k].
+  const std::vector<int>& interface_nodes() const { return interface_nodes_; }
+  /// x of the interface nodes (increasing; first 0, last Lx for the rectangular tank).
   const Eigen::VectorXd& interface_x() const { return interface_x_; }
-  /// Mesh indices of the Neumann elements (walls and bottom, mesh order). Entry k of q_walls /
-  /// wall_potential() belongs to element wall_elements()[k].
+  /// Node indices of the Neumann nodes; entry k of wall_potential() belongs to wall_nodes()[k].
+  const std::vector<int>& wall_nodes() const { return wall_nodes_; }
+  /// Mesh indices of the Neumann elements. q_walls(2k) is the prescribed outward flux
+  /// q = dphi/dn at p0 of element wall_elements()[k], q_walls(2k + 1) the one at its p1.
   const std::vector<int>& wall_elements() const { return wall_elements_; }
-  /// Positions k in q_walls of the Neumann elements with tag t (e.g. Tag::LeftWall for a piston:
-  /// q = dphi/dn = -U there, the outward normal of the left wall being -x).
+  /// Positions in q_walls of the fluxes of the Neumann elements with tag t (e.g. Tag::LeftWall
+  /// for a piston: q = dphi/dn = -U there, the outward normal of the left wall being -x).
   std::vector<int> wall_slots(Tag t) const;
+  /// Point of each q_walls slot (the element end it belongs to); size n_walls().
+  std::vector<Vec2> wall_slot_points() const;
 
-  /// One step: phi at the interface midpoints (size n_interface()) and the prescribed outward
-  /// normal velocity q = dphi/dn on the Neumann elements (size n_walls()). Back-substitution
-  /// only; no heap allocation. Also updates the interface velocities (interface_u/w).
+  /// One step: phi at the interface nodes (size n_interface()) and the prescribed outward normal
+  /// velocity q = dphi/dn at the Neumann element ends (size n_walls()). Back-substitution only;
+  /// no heap allocation. Also updates the interface velocities (interface_u/w).
   void solve(const Eigen::Ref<const Eigen::VectorXd>& phi_interface,
              const Eigen::Ref<const Eigen::VectorXd>& q_walls);
   /// As above with fixed walls (q_walls = 0).
@@ -65,26 +86,28 @@ class LowerRegionSolver {
 
   /// Results of the last solve().
   const Eigen::VectorXd& interface_flux() const { return q_interface_; }  ///< dphi/dz at z=-d
-  const Eigen::VectorXd& wall_potential() const { return phi_walls_; }    ///< phi on Neumann elems
-  const Eigen::VectorXd& boundary_potential() const { return phi_all_; }  ///< mesh order
-  const Eigen::VectorXd& boundary_flux() const { return q_all_; }         ///< mesh order
+  const Eigen::VectorXd& wall_potential() const { return phi_walls_; }    ///< at wall_nodes()
+  const Eigen::VectorXd& node_potential() const { return phi_nodes_; }    ///< at all nodes
+  /// Flux at element ends: entry 2e (p0) and 2e + 1 (p1) of element e, mesh order.
+  const Eigen::VectorXd& element_flux() const { return q_ends_; }
 
-  /// Interface velocity at the interface midpoints from the last solve(): u = dphi/dx by
-  /// second-order (non-uniform) centred differences of the midpoint phi (one-sided 3-point at
-  /// the two ends), w = dphi/dz = q (outward normal of the lower region at the interface is +z).
-  const Eigen::VectorXd& interface_u() const { return u_mid_; }
-  const Eigen::VectorXd& interface_w() const { return w_mid_; }
-  /// (u, w) at an arbitrary x on the interface: cubic Lagrange interpolation of the midpoint
-  /// values (4 nearest midpoints; the end stencils extrapolate over the half elements next to
-  /// the walls). x outside [0, Lx] is clamped to the interface span.
+  /// Interface velocity at the interface nodes from the last solve(): u = dphi/dx by
+  /// second-order (non-uniform) 3-point differences of the nodal phi (one-sided at the two
+  /// corner nodes), w = dphi/dz = q (outward normal of the lower region at the interface is +z).
+  const Eigen::VectorXd& interface_u() const { return u_nodes_; }
+  const Eigen::VectorXd& interface_w() const { return w_nodes_; }
+  /// (u, w) at an arbitrary x on the interface: cubic Lagrange interpolation of the nodal values
+  /// (4 nearest nodes). x outside the interface span is clamped to it.
   Vec2 interface_velocity_at(double x) const;
   /// Same for many points; out.size() must equal x.size(). No allocation.
   void interface_velocity_at(std::span<const double> x, std::span<Vec2> out) const;
 
-  /// phi and grad phi at an interior point p by the representation formula
-  /// phi(p) = sum_j [q_j int_j G - phi_j int_j dG/dn] with the last solve()'s boundary data.
+  /// phi at an interior point p by the representation formula
+  /// phi(p) = sum_e sum_a [q_ea int_e G N_a - phi_ea int_e dG/dn N_a] with the last solve()'s data.
   /// Accurate for points farther than about one element length from the boundary.
   double potential_at(Vec2 p) const;
+  /// grad phi at an interior point: central differences of potential_at (step 1e-6 of the
+  /// region size; the representation is analytic inside, so this is accurate to ~1e-9).
   Vec2 gradient_at(Vec2 p) const;
 
   double assembly_seconds() const { return assembly_s_; }
@@ -93,15 +116,20 @@ class LowerRegionSolver {
   double rcond() const { return rcond_; }
 
  private:
+  void build_nodes();
   void back_substitute();
   void compute_interface_velocity();
 
   BoundaryMesh mesh_;
-  std::vector<int> interface_elements_;
+  std::vector<Vec2> node_pos_;
+  std::vector<std::array<int, 2>> elem_nodes_;
+  std::vector<int> interface_nodes_;
+  std::vector<int> wall_nodes_;
   std::vector<int> wall_elements_;
-  std::vector<int> slot_of_element_;  // mesh index -> slot k in [q_I; phi_W] / [phi_I; q_W]
+  std::vector<int> wall_element_slot_;  // mesh element -> k in wall_elements_ (-1: interface)
+  std::vector<int> slot_of_node_;       // node -> slot in [q_I; phi_W] and [phi_I; ...]
   Eigen::VectorXd interface_x_;
-  double x_min_ = 0.0, x_max_ = 0.0;
+  double x_min_ = 0.0, x_max_ = 0.0, region_size_ = 1.0;
 
   Eigen::MatrixXd rhs_operator_;  // B
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
@@ -109,11 +137,11 @@ class LowerRegionSolver {
 
   // Preallocated per-step buffers.
   Eigen::VectorXd known_, rhs_, unknown_;
-  Eigen::VectorXd q_interface_, phi_walls_, phi_all_, q_all_;
-  Eigen::VectorXd u_mid_, w_mid_;
-  // Second-order first-derivative stencil weights on the interface midpoints (3 per point).
+  Eigen::VectorXd q_interface_, phi_walls_, phi_nodes_, q_ends_;
+  Eigen::VectorXd u_nodes_, w_nodes_;
+  // Second-order first-derivative stencil weights on the interface nodes (3 per node).
   Eigen::Matrix<double, Eigen::Dynamic, 3> du_weights_;
-  Eigen::VectorXi du_first_;  // first index of the 3-point stencil of each midpoint
+  Eigen::VectorXi du_first_;  // first index of the 3-point stencil of each node
 };
 
 /// Cubic Lagrange interpolation of values f at increasing nodes x (size >= 1; fewer than 4 nodes
