@@ -66,14 +66,17 @@ int main(int argc, char** argv) {
   const std::vector<int> n_interface = {25, 50, 100, 200, 400, 800};
 
   std::printf("### BEM lower region: interface flux convergence (linear elements)\n\n");
-  std::printf("phi = cos(kx) cosh(k(z+h)), k = m pi / Lx, Lx = %g m, h = %g m, d = %g m. "
-              "Errors are max over interface nodes (all, and interior: 0.1 Lx <= x <= 0.9 Lx), relative to the amplitude of the exact "
-              "field (k sinh(k(h-d)) for dphi/dz, k cosh(k(h-d)) for dphi/dx).\n\n",
-              lx, h, d);
+  std::printf(
+      "phi = cos(kx) cosh(k(z+h)), k = m pi / Lx, Lx = %g m, h = %g m, d = %g m. "
+      "Errors are max over interface nodes (all, and interior: 0.1 Lx <= x <= 0.9 Lx), relative to "
+      "the amplitude of the exact "
+      "field (k sinh(k(h-d)) for dphi/dz, k cosh(k(h-d)) for dphi/dx).\n\n",
+      lx, h, d);
   for (int m = 1; m <= 3; ++m) {
     std::printf("m = %d (k = %.6g 1/m)\n\n", m, m * kPi / lx);
-    std::printf("| elements | interface elements | h_max [m] | max rel. error dphi/dz | order | "
-                "interior max rel. error dphi/dz | order | max rel. error dphi/dx | order |\n");
+    std::printf(
+        "| elements | interface elements | h_max [m] | max rel. error dphi/dz | order | "
+        "interior max rel. error dphi/dz | order | max rel. error dphi/dx | order |\n");
     std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     Result prev{};
     for (std::size_t i = 0; i < n_interface.size(); ++i) {
@@ -83,9 +86,9 @@ int main(int argc, char** argv) {
                     n_interface[i], r.h_max, r.err_flux, r.err_flux_interior, r.err_u);
       } else {
         const double lh = std::log(prev.h_max / r.h_max);
-        std::printf("| %d | %d | %.4g | %.3e | %.2f | %.3e | %.2f | %.3e | %.2f |\n",
-                    r.n_elements, n_interface[i], r.h_max, r.err_flux,
-                    std::log(prev.err_flux / r.err_flux) / lh, r.err_flux_interior,
+        std::printf("| %d | %d | %.4g | %.3e | %.2f | %.3e | %.2f | %.3e | %.2f |\n", r.n_elements,
+                    n_interface[i], r.h_max, r.err_flux, std::log(prev.err_flux / r.err_flux) / lh,
+                    r.err_flux_interior,
                     std::log(prev.err_flux_interior / r.err_flux_interior) / lh, r.err_u,
                     std::log(prev.err_u / r.err_u) / lh);
       }
@@ -110,9 +113,10 @@ int main(int argc, char** argv) {
   }
   const double t_solve =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
-  std::printf("Timings (%zu elements, %d on the interface): assembly %.3f s, LU factorization "
-              "%.3f s, solve() %.3f ms per step, rcond %.2e\n",
-              solver.mesh().size(), solver.n_interface(), solver.assembly_seconds(),
-              solver.factorization_seconds(), 1e3 * t_solve, solver.rcond());
+  std::printf(
+      "Timings (%zu elements, %d on the interface): assembly %.3f s, LU factorization "
+      "%.3f s, solve() %.3f ms per step, rcond %.2e\n",
+      solver.mesh().size(), solver.n_interface(), solver.assembly_seconds(),
+      solver.factorization_seconds(), 1e3 * t_solve, solver.rcond());
   return 0;
 }

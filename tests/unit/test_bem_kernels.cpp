@@ -38,8 +38,8 @@ struct Seg {
 
 const std::vector<Seg> kSegments = {
     {{0.0, 0.0}, {1.0, 0.0}}, {{0.3, -0.2}, {0.1, 0.7}}, {{2.0, 1.0}, {1.5, 1.0}}};
-const std::vector<Vec2> kPoints = {{0.5, 0.3}, {0.5, -0.3}, {-0.7, 0.2}, {1.9, -1.1},
-                                   {0.2, 0.05}, {3.0, 3.0}};
+const std::vector<Vec2> kPoints = {{0.5, 0.3},  {0.5, -0.3}, {-0.7, 0.2},
+                                   {1.9, -1.1}, {0.2, 0.05}, {3.0, 3.0}};
 
 TEST(BemKernels, OffElementIntegralsMatchQuadrature) {
   for (const Seg& sg : kSegments) {
@@ -93,8 +93,8 @@ TEST(BemKernels, SelfTermsClosedForm) {
     // Off-centre point on the element: weakly singular integral, split at xi by quadrature of
     // the exact antiderivative is not needed: compare with the sum of the two sub-elements.
     const Vec2 xi = sg.p0 + (sg.p1 - sg.p0) * 0.3;
-    EXPECT_NEAR(integrate_g(xi, sg.p0, sg.p1), integrate_g(xi, sg.p0, xi) + integrate_g(xi, xi, sg.p1),
-                1e-14);
+    EXPECT_NEAR(integrate_g(xi, sg.p0, sg.p1),
+                integrate_g(xi, sg.p0, xi) + integrate_g(xi, xi, sg.p1), 1e-14);
     EXPECT_EQ(integrate_dgdn(xi, sg.p0, sg.p1), 0.0);
   }
 }
@@ -106,14 +106,14 @@ TEST(BemKernels, JumpRelationOnClosedBoundary) {
     for (const Element& e : mesh.elements()) s += integrate_dgdn(xi, e.p0, e.p1);
     return s;
   };
-  EXPECT_NEAR(sum_dgdn(Vec2(2.0, -0.3)), -1.0, 1e-13);      // inside
-  EXPECT_NEAR(sum_dgdn(Vec2(0.01, -0.49)), -1.0, 1e-12);    // inside, near a corner
-  EXPECT_NEAR(sum_dgdn(Vec2(6.0, -0.3)), 0.0, 1e-13);       // outside
-  EXPECT_NEAR(sum_dgdn(Vec2(2.0, 0.3)), 0.0, 1e-13);        // outside, above
-  for (const Element& e : mesh.elements()) {                // smooth boundary points
+  EXPECT_NEAR(sum_dgdn(Vec2(2.0, -0.3)), -1.0, 1e-13);    // inside
+  EXPECT_NEAR(sum_dgdn(Vec2(0.01, -0.49)), -1.0, 1e-12);  // inside, near a corner
+  EXPECT_NEAR(sum_dgdn(Vec2(6.0, -0.3)), 0.0, 1e-13);     // outside
+  EXPECT_NEAR(sum_dgdn(Vec2(2.0, 0.3)), 0.0, 1e-13);      // outside, above
+  for (const Element& e : mesh.elements()) {              // smooth boundary points
     EXPECT_NEAR(sum_dgdn(e.midpoint), -0.5, 1e-13);
   }
-  EXPECT_NEAR(sum_dgdn(Vec2(0.0, -0.5)), -0.25, 1e-13);     // 90-degree corner
+  EXPECT_NEAR(sum_dgdn(Vec2(0.0, -0.5)), -0.25, 1e-13);  // 90-degree corner
 }
 
 TEST(BemKernels, GradientsMatchFiniteDifferences) {
@@ -122,14 +122,16 @@ TEST(BemKernels, GradientsMatchFiniteDifferences) {
     for (Vec2 xi : kPoints) {
       const ElementGradients gr = integrate_element_gradients(xi, sg.p0, sg.p1);
       const Vec2 ex(hs, 0.0), ez(0.0, hs);
-      const double gx = (integrate_g(xi + ex, sg.p0, sg.p1) - integrate_g(xi - ex, sg.p0, sg.p1)) /
-                        (2 * hs);
-      const double gz = (integrate_g(xi + ez, sg.p0, sg.p1) - integrate_g(xi - ez, sg.p0, sg.p1)) /
-                        (2 * hs);
+      const double gx =
+          (integrate_g(xi + ex, sg.p0, sg.p1) - integrate_g(xi - ex, sg.p0, sg.p1)) / (2 * hs);
+      const double gz =
+          (integrate_g(xi + ez, sg.p0, sg.p1) - integrate_g(xi - ez, sg.p0, sg.p1)) / (2 * hs);
       const double fx =
-          (integrate_dgdn(xi + ex, sg.p0, sg.p1) - integrate_dgdn(xi - ex, sg.p0, sg.p1)) / (2 * hs);
+          (integrate_dgdn(xi + ex, sg.p0, sg.p1) - integrate_dgdn(xi - ex, sg.p0, sg.p1)) /
+          (2 * hs);
       const double fz =
-          (integrate_dgdn(xi + ez, sg.p0, sg.p1) - integrate_dgdn(xi - ez, sg.p0, sg.p1)) / (2 * hs);
+          (integrate_dgdn(xi + ez, sg.p0, sg.p1) - integrate_dgdn(xi - ez, sg.p0, sg.p1)) /
+          (2 * hs);
       EXPECT_NEAR(gr.g.x, gx, 1e-7);
       EXPECT_NEAR(gr.g.z, gz, 1e-7);
       EXPECT_NEAR(gr.dgdn.x, fx, 1e-6);

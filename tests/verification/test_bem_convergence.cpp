@@ -36,7 +36,8 @@ Errors standing_wave_errors(LowerRegionSolver& s, int m) {
   const double k = m * kPi / kLx;
   const Eigen::VectorXd& x = s.interface_x();
   Eigen::VectorXd phi(x.size());
-  for (Eigen::Index i = 0; i < x.size(); ++i) phi(i) = std::cos(k * x(i)) * std::cosh(k * (kH - kD));
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    phi(i) = std::cos(k * x(i)) * std::cosh(k * (kH - kD));
   s.solve(phi);
   Errors e;
   const double scale = k * std::sinh(k * (kH - kD));
@@ -61,8 +62,8 @@ TEST(BemConvergence, StandingWaveInterfaceFlux) {
     }
     const double order_all =
         std::log(errs.front().max_all / errs.back().max_all) / std::log(hs.front() / hs.back());
-    const double order_in = std::log(errs[1].max_interior / errs[2].max_interior) /
-                            std::log(hs[1] / hs[2]);
+    const double order_in =
+        std::log(errs[1].max_interior / errs[2].max_interior) / std::log(hs[1] / hs[2]);
     RecordProperty("m" + std::to_string(m) + "_order_max", std::to_string(order_all));
     RecordProperty("m" + std::to_string(m) + "_order_interior", std::to_string(order_in));
     EXPECT_GE(order_in, 1.8) << "m = " << m;
@@ -133,7 +134,8 @@ TEST(BemConvergence, PrescribedWallFlux) {
   fine.solve(phi);
   double diff = 0.0;
   for (int i = 0; i < phi.size(); ++i) {
-    diff = std::max(diff, std::abs(fine.interface_flux()(i) - f.grad(Vec2(fine.interface_x()(i), -kD)).z));
+    diff = std::max(
+        diff, std::abs(fine.interface_flux()(i) - f.grad(Vec2(fine.interface_x()(i), -kD)).z));
   }
   EXPECT_GT(diff, 0.1);
 }

@@ -11,13 +11,13 @@ constexpr double kInv2Pi = 1.0 / (2.0 * kPi);
 
 /// Local geometry of xi relative to the element p0 -> p1.
 struct Local {
-  Vec2 t, n;       // unit tangent, outward normal
-  double len;      // element length
-  double a, b;     // s-coordinates of p0, p1 (foot of the perpendicular from xi is s = 0)
-  double eta;      // signed distance, > 0 when xi lies on the fluid (inner) side
-  double r0, r1;   // |p0 - xi|, |p1 - xi|
-  double theta;    // signed angle subtended by the element at xi
-  bool on_element; // xi lies on the closed segment (within round-off)
+  Vec2 t, n;        // unit tangent, outward normal
+  double len;       // element length
+  double a, b;      // s-coordinates of p0, p1 (foot of the perpendicular from xi is s = 0)
+  double eta;       // signed distance, > 0 when xi lies on the fluid (inner) side
+  double r0, r1;    // |p0 - xi|, |p1 - xi|
+  double theta;     // signed angle subtended by the element at xi
+  bool on_element;  // xi lies on the closed segment (within round-off)
 };
 
 Local local_geometry(Vec2 xi, Vec2 p0, Vec2 p1) {

@@ -10,10 +10,14 @@ namespace hywave::bem {
 
 const char* tag_name(Tag t) {
   switch (t) {
-    case Tag::Interface: return "interface";
-    case Tag::LeftWall: return "left_wall";
-    case Tag::RightWall: return "right_wall";
-    case Tag::Bottom: return "bottom";
+    case Tag::Interface:
+      return "interface";
+    case Tag::LeftWall:
+      return "left_wall";
+    case Tag::RightWall:
+      return "right_wall";
+    case Tag::Bottom:
+      return "bottom";
   }
   return "?";
 }
@@ -44,8 +48,8 @@ std::vector<int> BoundaryMesh::indices(Tag t) const {
 }
 
 int BoundaryMesh::count(Tag t) const {
-  return static_cast<int>(
-      std::count_if(elements_.begin(), elements_.end(), [t](const Element& e) { return e.tag == t; }));
+  return static_cast<int>(std::count_if(elements_.begin(), elements_.end(),
+                                        [t](const Element& e) { return e.tag == t; }));
 }
 
 double BoundaryMesh::perimeter() const {

@@ -26,11 +26,11 @@ const char* tag_name(Tag t);
 
 /// One straight boundary element.
 struct Element {
-  Vec2 p0;         ///< start point (counter-clockwise order)
-  Vec2 p1;         ///< end point
-  Vec2 midpoint;   ///< (p0 + p1) / 2: the collocation point of a constant element
-  Vec2 tangent;    ///< unit vector p0 -> p1
-  Vec2 normal;     ///< outward unit normal of the lower region, (tangent.z, -tangent.x)
+  Vec2 p0;        ///< start point (counter-clockwise order)
+  Vec2 p1;        ///< end point
+  Vec2 midpoint;  ///< (p0 + p1) / 2: the collocation point of a constant element
+  Vec2 tangent;   ///< unit vector p0 -> p1
+  Vec2 normal;    ///< outward unit normal of the lower region, (tangent.z, -tangent.x)
   double length = 0.0;
   Tag tag = Tag::Interface;
 };

@@ -202,8 +202,8 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
   factorization_s_ = seconds_since(t_factor);
   rcond_ = lu_.rcond();
   if (!(rcond_ > 1e-14)) {
-    throw SimulationError("bem::LowerRegionSolver: singular BEM system (rcond = " +
-                          std::to_string(rcond_) + ")");
+    throw SimulationError(
+        "bem::LowerRegionSolver: singular BEM system (rcond = " + std::to_string(rcond_) + ")");
   }
 
   known_.setZero(ni + nq);
@@ -272,8 +272,8 @@ void LowerRegionSolver::back_substitute() {
   for (int e = 0; e < static_cast<int>(mesh_.size()); ++e) {
     const int k = wall_element_slot_[e];
     for (int a = 0; a < 2; ++a) {
-      q_ends_(2 * e + a) = k < 0 ? q_interface_(slot_of_node_[elem_nodes_[e][a]])
-                                 : known_(ni + 2 * k + a);
+      q_ends_(2 * e + a) =
+          k < 0 ? q_interface_(slot_of_node_[elem_nodes_[e][a]]) : known_(ni + 2 * k + a);
     }
   }
   compute_interface_velocity();
@@ -320,10 +320,9 @@ double LowerRegionSolver::potential_at(Vec2 p) const {
 
 Vec2 LowerRegionSolver::gradient_at(Vec2 p) const {
   const double hstep = 1e-6 * region_size_;
-  return Vec2((potential_at(p + Vec2(hstep, 0.0)) - potential_at(p - Vec2(hstep, 0.0))) /
-                  (2.0 * hstep),
-              (potential_at(p + Vec2(0.0, hstep)) - potential_at(p - Vec2(0.0, hstep))) /
-                  (2.0 * hstep));
+  return Vec2(
+      (potential_at(p + Vec2(hstep, 0.0)) - potential_at(p - Vec2(hstep, 0.0))) / (2.0 * hstep),
+      (potential_at(p + Vec2(0.0, hstep)) - potential_at(p - Vec2(0.0, hstep))) / (2.0 * hstep));
 }
 
 }  // namespace hywave::bem

@@ -28,11 +28,10 @@
 // O(1) flux error on the elements next to the corners, where the piecewise-constant potential
 // of the adjacent wall has unbalanced jumps (see git history).
 #pragma once
+#include <Eigen/Dense>
 #include <array>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "hywave/bem/mesh.hpp"
 #include "hywave/geometry/vec2.hpp"
