@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
     }
 
     hywave::RunOptions opt;
-    opt.outdir = outdir.empty() ? std::filesystem::path("out") / c.name : outdir;
+    opt.outdir = outdir.empty() ? std::filesystem::path("out") / c.name
+                                : std::filesystem::path(outdir);
     ProgressDisplay progress;
     opt.on_progress = [&](const hywave::Progress& p) { progress(p); };
     const auto result = hywave::run_case(c, opt);

@@ -29,7 +29,10 @@ struct PressureParameters {
   std::string solver = "cg_jacobi";  ///< name in the pressure-solver registry
   double tolerance = 1.0e-8;         ///< relative residual ||r||/||b|| at which the solve stops [-]
   int max_iterations = 2000;         ///< solve fails beyond this many iterations [-]
-  double relaxation = 0.2;           ///< gamma: factor on the number-density source term [-]
+  /// Source term of the PPE: "number_density" (Koshizuka et al. 1998) or "mixed" (velocity
+  /// divergence plus a weighted number-density term, Tanaka & Masunaga 2010).
+  std::string source = "mixed";
+  double relaxation = 0.2;           ///< gamma: weight of the number-density source term [-]
   double compressibility = 1.0e-8;   ///< alpha: artificial compressibility [1/Pa]
   std::string negative = "clamp";    ///< "clamp": negative pressure set to zero; "allow"
 };

@@ -49,16 +49,24 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   const double c = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap) / density;
   const double inv_dt2 = 1.0 / (dt * dt);
   const double compress = p.compressibility * inv_dt2;
-  const double source = p.relaxation * inv_dt2 / ref.n0;
+  const bool mixed = p.source == "mixed";
+  const double nd_weight = p.relaxation * inv_dt2 / ref.n0;
+  const double div_weight = mixed ? -(1.0 - p.relaxation) / dt : 0.0;
+  const double re_n2 = ref.re_n * ref.re_n;
+  const auto& vel = s.velocity;
 #pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = sys.particle_of[r];
     std::uint32_t k = a.row_start[r];
     const std::uint32_t diag = k++;
     double sum_w = 0.0;
+    double div = 0.0;  // sum_j (u_j - u_i).r_ij / r^2 w, over all kinds (dummies carry wall velocity)
     for (std::uint32_t j : nl.of(i)) {
+      const Vec2 d = pos[j] - pos[i];
+      const double r2 = norm2(d);
+      if (mixed && r2 < re_n2)
+        div += dot(vel[j] - vel[i], d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
       if (s.kind[j] == Kind::Dummy) continue;
-      const double r2 = norm2(pos[j] - pos[i]);
       if (r2 >= re2) continue;
       const double w = mps::weight(std::sqrt(r2), ref.re_lap);
       sum_w += w;
@@ -70,7 +78,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     }
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
-    sys.b[r] = source * (s.number_density[i] - ref.n0);
+    sys.b[r] = nd_weight * (s.number_density[i] - ref.n0) + div_weight * (mps::kDim / ref.n0) * div;
     sys.x[r] = s.pressure[i];
   }
 }

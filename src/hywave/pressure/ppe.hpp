@@ -8,6 +8,14 @@
 //   (c / rho) sum_j w_ij (P_i - P_j) + (alpha / dt^2) P_i = gamma / dt^2 (n*_i - n0) / n0,
 //   c = 2d / (lambda n0_lap),
 //
+// For source = "mixed" (Tanaka & Masunaga 2010, eq. 17) the right-hand side becomes
+//
+//   -(1 - gamma) / dt  div u*_i  +  gamma / dt^2 (n*_i - n0) / n0,
+//
+// with the MPS divergence model div u_i = d/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_j - r_i|^2 w
+// (K&O 1996, eq. 12 applied to a vector), which keeps the pressure of a still or slowly
+// deforming fluid free of the noise the number-density term alone produces.
+//
 // with P_j = 0 on free-surface particles (Dirichlet) and dummy particles left out. The matrix is
 // symmetric positive definite (w_ij = w_ji), so conjugate gradients apply.
 #pragma once
