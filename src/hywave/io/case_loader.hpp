@@ -20,7 +20,11 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
 /// The resolved case (every default filled in) as YAML text that load_case accepts again.
 std::string resolved_case_yaml(const Case& c);
 
-/// Every key path the loader accepts, e.g. "time.dt", "geometry.walls[].points".
+/// Every key path the loader accepts, e.g. "time.dt", "geometry.walls[].points": mappings
+/// ("time"), their keys, and list items written "[]". Generated from the reader itself.
 std::vector<std::string> known_case_keys();
+
+/// Names accepted by pressure.solver (until the pressure-solver registry provides them).
+const std::vector<std::string>& pressure_solver_names();
 
 }  // namespace hywave

@@ -1,0 +1,515 @@
+// Case loader: parses the YAML case file, applies --set overrides to the tree, reads every key
+// through the schema reader (the schema is the read_* functions below; the same code run dry
+// lists the known keys), checks the geometry, and writes the resolved case back as YAML.
+#include "hywave/io/case_loader.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <sstream>
+
+#include "hywave/errors.hpp"
+#include "hywave/io/schema_reader.hpp"
+
+namespace hywave {
+
+const std::vector<std::string>& pressure_solver_names() {
+  static const std::vector<std::string> names{"cg_jacobi"};
+  return names;
+}
+
+namespace {
+
+using io_detail::at_least;
+using io_detail::between;
+using io_detail::format_number;
+using io_detail::greater_than;
+using io_detail::MapReader;
+using io_detail::SourceContext;
+
+const std::vector<std::string> kNegativePressure{"clamp", "allow"};
+const std::vector<std::string> kSolidSides{"auto", "left", "right"};
+const std::vector<std::string> kProbeKinds{"pressure", "elevation", "front"};
+
+// ---- geometry checks -------------------------------------------------------------------------
+
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  const double v = cross(b - a, c - a);
+  return (v > 0.0) - (v < 0.0);
+}
+
+/// p is collinear with a-b; true when it lies within the segment.
+bool within(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.z, b.z) <= p.z &&
+         p.z <= std::max(a.z, b.z);
+}
+
+/// Closed segments a-b and c-d share at least one point.
+bool segments_touch(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 != o2 && o3 != o4) return true;
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
+         (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+}
+
+/// Empty when `p` is a simple polygon with non-zero area; otherwise what is wrong with it.
+std::string polygon_problem(const std::vector<Vec2>& p) {
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p[i] == p[(i + 1) % n]) {
+      return fmt::format("vertices {} and {} coincide", i, (i + 1) % n);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = p[i], b = p[(i + 1) % n], c = p[(i + 2) % n];
+    if (orientation(a, b, c) == 0 && dot(a - b, c - b) > 0.0) {
+      return fmt::format("self-intersecting: edges at vertex {} fold back on each other",
+                         (i + 1) % n);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      if (segments_touch(p[i], p[i + 1], p[j], p[(j + 1) % n])) {
+        return fmt::format("self-intersecting: edge {} crosses edge {}", i, j);
+      }
+    }
+  }
+  double area2 = 0.0, extent = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    area2 += cross(p[i], p[(i + 1) % n]);
+    extent = std::max({extent, std::abs(p[i].x - p[0].x), std::abs(p[i].z - p[0].z)});
+  }
+  if (std::abs(area2) <= 1e-14 * extent * extent) return "has zero area";
+  return "";
+}
+
+// ---- the schema ------------------------------------------------------------------------------
+
+/// A required [lo, hi] pair with lo < hi.
+Vec2 read_interval(MapReader& r, const std::string& key) {
+  const bool present = r.has(key);
+  if (r.dry_run()) return {0.0, 1.0};
+  if (!present) r.fail(key, "required key missing");
+  const Vec2 v = r.pair(key, {});
+  if (!(v.x < v.z)) {
+    r.fail(key, fmt::format("must be increasing (got [{}, {}])", format_number(v.x),
+                            format_number(v.z)));
+  }
+  return v;
+}
+
+void read_fluid_properties(MapReader& r, FluidProperties& f) {
+  f.density = r.number("density", f.density, greater_than(0.0));
+  f.kinematic_viscosity = r.number("kinematic_viscosity", f.kinematic_viscosity, at_least(0.0));
+  r.finish();
+}
+
+void read_mps(MapReader& r, MpsParameters& m) {
+  m.re_number_density =
+      r.number("re_number_density", m.re_number_density, between(1.0, false, 6.0, false));
+  m.re_laplacian = r.number("re_laplacian", m.re_laplacian, between(1.0, false, 8.0, false));
+  m.surface_threshold =
+      r.number("surface_threshold", m.surface_threshold, between(0.0, false, 1.0, false));
+  m.collision_distance =
+      r.number("collision_distance", m.collision_distance, between(0.0, true, 1.0, false));
+  m.collision_restitution =
+      r.number("collision_restitution", m.collision_restitution, between(0.0, true, 1.0, true));
+  r.finish();
+}
+
+void read_pressure(MapReader& r, PressureParameters& p) {
+  p.solver = r.choice("solver", p.solver, pressure_solver_names());
+  p.tolerance = r.number("tolerance", p.tolerance, between(0.0, false, 0.1, false));
+  p.max_iterations = r.integer("max_iterations", p.max_iterations, 1);
+  p.relaxation = r.number("relaxation", p.relaxation, between(0.0, false, 1.0, true));
+  p.compressibility = r.number("compressibility", p.compressibility, at_least(0.0));
+  p.negative = r.choice("negative", p.negative, kNegativePressure);
+  r.finish();
+}
+
+void read_time(MapReader& r, TimeParameters& t) {
+  t.end = r.required_number("end", greater_than(0.0));
+  t.dt = r.number("dt", t.dt, at_least(0.0));
+  t.dt_max = r.number("dt_max", t.dt_max, greater_than(0.0));
+  t.cfl = r.number("cfl", t.cfl, between(0.0, false, 1.0, true));
+  t.output_interval = r.number("output_interval", t.output_interval, greater_than(0.0));
+  t.probe_interval = r.number("probe_interval", t.probe_interval, greater_than(0.0));
+  r.finish();
+  if (r.dry_run()) return;
+  if (t.dt > t.end) {
+    r.fail("dt", fmt::format("must be <= time.end (got {} > {})", format_number(t.dt),
+                             format_number(t.end)));
+  }
+}
+
+FluidBlock read_fluid_block(MapReader& r) {
+  FluidBlock b;
+  std::optional<MapReader> rect = r.map("rectangle");
+  Vec2 x, z;
+  if (rect) {
+    x = read_interval(*rect, "x");
+    z = read_interval(*rect, "z");
+    rect->finish();
+  }
+  std::optional<std::vector<Vec2>> polygon = r.optional_points("polygon", 3);
+  b.velocity = r.pair("velocity", b.velocity);
+  r.finish();
+  if (r.dry_run()) return b;
+  b.line = r.line();
+  if (rect && polygon) r.fail("polygon", "give either 'rectangle' or 'polygon', not both");
+  if (!rect && !polygon) r.fail("", "required key missing: give 'rectangle' or 'polygon'");
+  if (rect) {
+    b.shape = "rectangle";
+    b.polygon = {{x.x, z.x}, {x.z, z.x}, {x.z, z.z}, {x.x, z.z}};
+  } else {
+    b.shape = "polygon";
+    b.polygon = *polygon;
+    const std::string problem = polygon_problem(b.polygon);
+    if (!problem.empty()) r.fail("polygon", problem);
+  }
+  return b;
+}
+
+WallSpec read_wall(MapReader& r) {
+  WallSpec w;
+  w.points = r.points("points", 2);
+  w.closed = r.boolean("closed", w.closed);
+  w.solid_side = r.choice("solid_side", w.solid_side, kSolidSides);
+  w.layers = r.integer("layers", w.layers, 0);
+  r.finish();
+  if (r.dry_run()) return w;
+  w.line = r.line();
+  for (std::size_t i = 0; i + 1 < w.points.size(); ++i) {
+    if (w.points[i] == w.points[i + 1]) {
+      r.fail("points", fmt::format("points {} and {} coincide", i, i + 1));
+    }
+  }
+  if (w.closed) {
+    if (w.points.size() < 3) r.fail("points", "a closed wall needs at least 3 points");
+    if (w.points.front() == w.points.back()) {
+      r.fail("points", "first and last point coincide; closed: true already joins them");
+    }
+  }
+  return w;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+}
+
+ProbeSpec read_probe(MapReader& r) {
+  ProbeSpec p;
+  p.name = r.required_string("name");
+  p.kind = r.choice("kind", "", kProbeKinds);
+  const std::optional<double> x = r.optional_number("x");
+  const std::optional<double> z = r.optional_number("z");
+  r.finish();
+  if (r.dry_run()) return p;
+  if (!is_identifier(p.name)) {
+    r.fail("name", "must be a name of letters, digits and '_', not starting with a digit");
+  }
+  if (p.name == "t") r.fail("name", "'t' is reserved for the time column");
+  const bool needs_x = p.kind != "front", needs_z = p.kind == "pressure";
+  const auto check = [&](const char* key, const std::optional<double>& value, bool needed) {
+    if (needed && !value) r.fail(key, "required key missing");
+    if (!needed && value) r.fail(key, "not allowed for a " + p.kind + " probe");
+  };
+  check("x", x, needs_x);
+  check("z", z, needs_z);
+  p.x = x.value_or(0.0);
+  p.z = z.value_or(0.0);
+  return p;
+}
+
+void read_limits(MapReader& r, LimitParameters& l) {
+  l.max_lost_fraction =
+      r.number("max_lost_fraction", l.max_lost_fraction, between(0.0, true, 1.0, true));
+  if (std::optional<MapReader> domain = r.map("domain")) {
+    const Vec2 x = read_interval(*domain, "x");
+    const Vec2 z = read_interval(*domain, "z");
+    domain->finish();
+    if (!r.dry_run()) l.x_min = x.x, l.x_max = x.z, l.z_min = z.x, l.z_max = z.z;
+  }
+  r.finish();
+}
+
+/// Reads the whole case from `root`; in a dry run only declares the keys.
+void read_case(MapReader& root, Case& c, const std::string& default_name) {
+  c.name = root.string("name", default_name);
+  c.description = root.string("description", "");
+  c.spacing = root.required_number("spacing", greater_than(0.0));
+  c.gravity = root.number("gravity", c.gravity, at_least(0.0));
+  c.threads = root.integer("threads", c.threads, 0);
+  if (auto r = root.map("fluid")) read_fluid_properties(*r, c.fluid);
+  if (auto r = root.map("mps")) read_mps(*r, c.mps);
+  if (auto r = root.map("pressure")) read_pressure(*r, c.pressure);
+  std::optional<MapReader> time = root.map("time");
+  if (!time && !root.dry_run()) root.fail("time", "required key missing");
+  read_time(*time, c.time);
+  std::optional<MapReader> geometry = root.map("geometry");
+  if (!geometry && !root.dry_run()) root.fail("geometry", "required key missing");
+  geometry->list("fluid", true,
+                 [&](MapReader& r, int) { c.fluid_blocks.push_back(read_fluid_block(r)); });
+  geometry->list("walls", false, [&](MapReader& r, int) { c.walls.push_back(read_wall(r)); });
+  geometry->finish();
+  root.list("probes", false, [&](MapReader& r, int) {
+    ProbeSpec p = read_probe(r);
+    if (!r.dry_run()) {
+      for (std::size_t i = 0; i < c.probes.size(); ++i) {
+        if (c.probes[i].name == p.name) {
+          r.fail("name", fmt::format("duplicate probe name '{}' (also probes[{}])", p.name, i));
+        }
+      }
+    }
+    c.probes.push_back(p);
+  });
+  if (auto r = root.map("limits")) read_limits(*r, c.limits);
+  root.finish();
+}
+
+// ---- parsing and overrides -------------------------------------------------------------------
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+  }
+}
+
+bool parse_index(const std::string& s, std::size_t& index) {
+  if (s.empty() || s.size() > 9) return false;
+  if (!std::all_of(s.begin(), s.end(), [](unsigned char ch) { return std::isdigit(ch); })) {
+    return false;
+  }
+  index = std::stoul(s);
+  return true;
+}
+
+/// Applies "key.path=value" to the tree; new keys are created, list items are addressed by index.
+void apply_override(YAML::Node& root, const std::string& text, SourceContext& ctx) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set", 0, text, "expected key=value");
+  const std::string path = text.substr(0, eq);
+  const YAML::Node value = parse_yaml(text.substr(eq + 1), "--set");
+
+  std::vector<std::string> segments;
+  std::stringstream ss(path);
+  for (std::string seg; std::getline(ss, seg, '.');) segments.push_back(seg);
+  if (path.back() == '.') segments.push_back("");
+
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string& seg = segments[i];
+    const bool last = i + 1 == segments.size();
+    if (seg.empty()) throw InputError("--set", 0, path, "empty key segment");
+    if (!cur.IsDefined() || cur.IsNull()) {
+      cur = YAML::Node(YAML::NodeType::Map);  // assigns into the tree
+      ctx.add_override_node(cur);
+    }
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      std::size_t index = 0;
+      if (!parse_index(seg, index)) {
+        throw InputError("--set", 0, path,
+                         fmt::format("'{}' is a list; expected an item index, got '{}'",
+                                     fmt::join(segments.begin(), segments.begin() + i, "."),
+                                     seg));
+      }
+      if (index >= cur.size()) {
+        throw InputError("--set", 0, path,
+                         fmt::format("index {} out of range ({} items)", index, cur.size()));
+      }
+      next.reset(cur[index]);
+    } else if (cur.IsMap()) {
+      next.reset(cur[seg]);
+    } else {
+      throw InputError("--set", 0, path,
+                       fmt::format("'{}' is a single value; cannot set '{}' inside it",
+                                   fmt::join(segments.begin(), segments.begin() + i, "."), seg));
+    }
+    if (last) {
+      next = value;  // assigns into the tree
+      ctx.add_override_node(next);
+    }
+    cur.reset(next);
+  }
+}
+
+Case load_tree(YAML::Node& root, const std::string& file, const std::vector<std::string>& overrides) {
+  SourceContext ctx(file);
+  try {
+    for (const auto& o : overrides) apply_override(root, o, ctx);
+    Case c;
+    c.source_file = file;
+    MapReader reader(ctx, root, "");
+    read_case(reader, c, std::filesystem::path(file).stem().string());
+    return c;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+  } catch (const std::exception& e) {
+    throw InputError(file, 0, "", e.what());
+  }
+}
+
+// ---- emitting --------------------------------------------------------------------------------
+
+void emit_number(YAML::Emitter& out, const char* key, double v) {
+  out << YAML::Key << key << YAML::Value << format_number(v);
+}
+
+void emit_pair(YAML::Emitter& out, double a, double b) {
+  out << YAML::Flow << YAML::BeginSeq << format_number(a) << format_number(b) << YAML::EndSeq;
+}
+
+void emit_points(YAML::Emitter& out, const std::vector<Vec2>& points) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const Vec2& p : points) emit_pair(out, p.x, p.z);
+  out << YAML::EndSeq;
+}
+
+void emit_string(YAML::Emitter& out, const char* key, const std::string& v) {
+  out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << v;
+}
+
+}  // namespace
+
+Case load_case_from_string(const std::string& yaml_text, const std::string& file_label,
+                           const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_yaml(yaml_text, file_label);
+  return load_tree(root, file_label, overrides);
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "cannot open file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "", "cannot open file");
+  return load_case_from_string(text.str(), path, overrides);
+}
+
+std::string resolved_case_yaml(const Case& c) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  emit_string(out, "name", c.name);
+  emit_string(out, "description", c.description);
+  emit_number(out, "spacing", c.spacing);
+  emit_number(out, "gravity", c.gravity);
+  out << YAML::Key << "threads" << YAML::Value << c.threads;
+
+  out << YAML::Key << "fluid" << YAML::Value << YAML::BeginMap;
+  emit_number(out, "density", c.fluid.density);
+  emit_number(out, "kinematic_viscosity", c.fluid.kinematic_viscosity);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "mps" << YAML::Value << YAML::BeginMap;
+  emit_number(out, "re_number_density", c.mps.re_number_density);
+  emit_number(out, "re_laplacian", c.mps.re_laplacian);
+  emit_number(out, "surface_threshold", c.mps.surface_threshold);
+  emit_number(out, "collision_distance", c.mps.collision_distance);
+  emit_number(out, "collision_restitution", c.mps.collision_restitution);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "pressure" << YAML::Value << YAML::BeginMap;
+  emit_string(out, "solver", c.pressure.solver);
+  emit_number(out, "tolerance", c.pressure.tolerance);
+  out << YAML::Key << "max_iterations" << YAML::Value << c.pressure.max_iterations;
+  emit_number(out, "relaxation", c.pressure.relaxation);
+  emit_number(out, "compressibility", c.pressure.compressibility);
+  emit_string(out, "negative", c.pressure.negative);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "time" << YAML::Value << YAML::BeginMap;
+  emit_number(out, "end", c.time.end);
+  emit_number(out, "dt", c.time.dt);
+  emit_number(out, "dt_max", c.time.dt_max);
+  emit_number(out, "cfl", c.time.cfl);
+  emit_number(out, "output_interval", c.time.output_interval);
+  emit_number(out, "probe_interval", c.time.probe_interval);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "fluid" << YAML::Value << YAML::BeginSeq;
+  for (const FluidBlock& b : c.fluid_blocks) {
+    out << YAML::BeginMap;
+    if (b.shape == "rectangle" && b.polygon.size() == 4) {
+      out << YAML::Key << "rectangle" << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "x" << YAML::Value;
+      emit_pair(out, b.polygon[0].x, b.polygon[2].x);
+      out << YAML::Key << "z" << YAML::Value;
+      emit_pair(out, b.polygon[0].z, b.polygon[2].z);
+      out << YAML::EndMap;
+    } else {
+      out << YAML::Key << "polygon" << YAML::Value;
+      emit_points(out, b.polygon);
+    }
+    out << YAML::Key << "velocity" << YAML::Value;
+    emit_pair(out, b.velocity.x, b.velocity.z);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
+  for (const WallSpec& w : c.walls) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "points" << YAML::Value;
+    emit_points(out, w.points);
+    out << YAML::Key << "closed" << YAML::Value << w.closed;
+    emit_string(out, "solid_side", w.solid_side);
+    out << YAML::Key << "layers" << YAML::Value << w.layers;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+
+  out << YAML::Key << "probes" << YAML::Value << YAML::BeginSeq;
+  for (const ProbeSpec& p : c.probes) {
+    out << YAML::BeginMap;
+    emit_string(out, "name", p.name);
+    emit_string(out, "kind", p.kind);
+    if (p.kind != "front") emit_number(out, "x", p.x);
+    if (p.kind == "pressure") emit_number(out, "z", p.z);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+
+  out << YAML::Key << "limits" << YAML::Value << YAML::BeginMap;
+  emit_number(out, "max_lost_fraction", c.limits.max_lost_fraction);
+  if (c.limits.x_min < c.limits.x_max) {
+    out << YAML::Key << "domain" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "x" << YAML::Value;
+    emit_pair(out, c.limits.x_min, c.limits.x_max);
+    out << YAML::Key << "z" << YAML::Value;
+    emit_pair(out, c.limits.z_min, c.limits.z_max);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<std::string> known_case_keys() {
+  std::vector<std::string> keys;
+  MapReader dry(keys, "");
+  Case c;
+  read_case(dry, c, "");
+  return keys;
+}
+
+}  // namespace hywave
