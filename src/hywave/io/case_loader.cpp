@@ -222,7 +222,7 @@ ProbeSpec read_probe(MapReader& r) {
   const bool needs_x = p.kind != "front", needs_z = p.kind == "pressure";
   const auto check = [&](const char* key, const std::optional<double>& value, bool needed) {
     if (needed && !value) r.fail(key, "required key missing");
-    if (!needed && value) r.fail(key, "not allowed for a " + p.kind + " probe");
+    if (!needed && value) r.fail(key, "not allowed for kind '" + p.kind + "'");
   };
   check("x", x, needs_x);
   check("z", z, needs_z);
@@ -382,8 +382,14 @@ void emit_points(YAML::Emitter& out, const std::vector<Vec2>& points) {
   out << YAML::EndSeq;
 }
 
-void emit_string(YAML::Emitter& out, const char* key, const std::string& v) {
+/// Free text is always quoted, so that it reads back as the same string.
+void emit_text(YAML::Emitter& out, const char* key, const std::string& v) {
   out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << v;
+}
+
+/// Names from a fixed list (enums) are plain identifiers.
+void emit_name(YAML::Emitter& out, const char* key, const std::string& v) {
+  out << YAML::Key << key << YAML::Value << v;
 }
 
 }  // namespace
@@ -408,8 +414,8 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
 std::string resolved_case_yaml(const Case& c) {
   YAML::Emitter out;
   out << YAML::BeginMap;
-  emit_string(out, "name", c.name);
-  emit_string(out, "description", c.description);
+  emit_text(out, "name", c.name);
+  emit_text(out, "description", c.description);
   emit_number(out, "spacing", c.spacing);
   emit_number(out, "gravity", c.gravity);
   out << YAML::Key << "threads" << YAML::Value << c.threads;
@@ -428,12 +434,12 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::EndMap;
 
   out << YAML::Key << "pressure" << YAML::Value << YAML::BeginMap;
-  emit_string(out, "solver", c.pressure.solver);
+  emit_name(out, "solver", c.pressure.solver);
   emit_number(out, "tolerance", c.pressure.tolerance);
   out << YAML::Key << "max_iterations" << YAML::Value << c.pressure.max_iterations;
   emit_number(out, "relaxation", c.pressure.relaxation);
   emit_number(out, "compressibility", c.pressure.compressibility);
-  emit_string(out, "negative", c.pressure.negative);
+  emit_name(out, "negative", c.pressure.negative);
   out << YAML::EndMap;
 
   out << YAML::Key << "time" << YAML::Value << YAML::BeginMap;
@@ -471,7 +477,7 @@ std::string resolved_case_yaml(const Case& c) {
     out << YAML::Key << "points" << YAML::Value;
     emit_points(out, w.points);
     out << YAML::Key << "closed" << YAML::Value << w.closed;
-    emit_string(out, "solid_side", w.solid_side);
+    emit_name(out, "solid_side", w.solid_side);
     out << YAML::Key << "layers" << YAML::Value << w.layers;
     out << YAML::EndMap;
   }
@@ -481,8 +487,8 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::Key << "probes" << YAML::Value << YAML::BeginSeq;
   for (const ProbeSpec& p : c.probes) {
     out << YAML::BeginMap;
-    emit_string(out, "name", p.name);
-    emit_string(out, "kind", p.kind);
+    emit_text(out, "name", p.name);
+    emit_name(out, "kind", p.kind);
     if (p.kind != "front") emit_number(out, "x", p.x);
     if (p.kind == "pressure") emit_number(out, "z", p.z);
     out << YAML::EndMap;

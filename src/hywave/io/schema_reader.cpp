@@ -37,11 +37,13 @@ std::string join(const std::vector<std::string>& items) {
 // ---- SourceContext ---------------------------------------------------------------------------
 
 void SourceContext::add_override_node(const YAML::Node& node) {
-  // Iterative walk: an override value is user text and may be nested deeply.
+  // Iterative walk with a visited check: an override value is user text, may be nested deeply
+  // and, through an alias ("&a [*a]"), may even contain itself.
   std::vector<YAML::Node> stack{node};
   while (!stack.empty()) {
     YAML::Node n = stack.back();
     stack.pop_back();
+    if (from_override(n)) continue;
     override_nodes_.push_back(n);
     if (n.IsSequence()) {
       for (const auto& child : n) stack.push_back(child);
@@ -363,7 +365,9 @@ void MapReader::finish() const {
     const std::string message = best_distance <= close
                                     ? "unknown key; did you mean '" + best + "'?"
                                     : "unknown key (valid keys: " + join(valid) + ")";
-    ctx_->fail(entries_.at(key).key, key_path(key), message);
+    const Entry& e = entries_.at(key);
+    // A key created by an override has no position; its value knows where it came from.
+    ctx_->fail(e.key.Mark().line >= 0 ? e.key : e.value, key_path(key), message);
   }
 }
 
