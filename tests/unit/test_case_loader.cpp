@@ -512,6 +512,18 @@ TEST(CaseLoaderRobustness, MutatedInputOnlyRaisesInputError) {
   EXPECT_GT(accepted, 0);
 }
 
+TEST(CaseLoaderRobustness, SelfReferencingAliasesAndDeepNesting) {
+  const std::string head = "spacing: 0.02\ntime: {end: 1}\n";
+  expect_error(head + "geometry: &g {fluid: *g}\n",
+               {"case.yaml", 3, "geometry.fluid", "expected a list, got a mapping"});
+  expect_error(head + "geometry: {fluid: &f [*f]}\n",
+               {"case.yaml", 3, "geometry.fluid[0]", "expected a mapping"});
+  expect_error(kValid, {"geometry.fluid=&f [*f]"},
+               {"--set", 0, "geometry.fluid[0]", "expected a mapping"});
+  EXPECT_THROW(load("spacing: " + std::string(5000, '[') + std::string(5000, ']') + "\n"),
+               InputError);
+}
+
 TEST(CaseLoaderRobustness, RandomOverridesOnlyRaiseInputError) {
   std::mt19937 rng(777);
   const std::vector<std::string> paths{"time.end", "probes.0", "probes.9.x", "geometry.fluid.0",
