@@ -1,8 +1,6 @@
 // Unit tests of io/case_loader: values and defaults of a valid case, the location (file, line,
 // key) and wording of each class of error, overrides, the resolved-YAML round trip, the key
 // list, and a mutation fuzz that must only ever raise InputError.
-#include "hywave/io/case_loader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,37 +12,38 @@
 #include <vector>
 
 #include "hywave/errors.hpp"
+#include "hywave/io/case_loader.hpp"
 
 namespace hywave {
 namespace {
 
 // Line numbers below refer to this text (line 1 is "name: dam").
 const std::string kValid =
-    "name: dam\n"                                     // 1
-    "spacing: 0.02\n"                                 // 2
-    "time:\n"                                         // 3
-    "  end: 2.0\n"                                    // 4
-    "  output_interval: 0.1\n"                        // 5
-    "pressure:\n"                                     // 6
-    "  negative: allow\n"                             // 7
-    "  max_iterations: 500\n"                         // 8
-    "geometry:\n"                                     // 9
-    "  fluid:\n"                                      // 10
-    "    - rectangle: {x: [0, 1], z: [0, 2]}\n"       // 11
-    "    - polygon: [[2, 0], [3, 0], [2.5, 1]]\n"     // 12
-    "      velocity: [0.5, -0.25]\n"                  // 13
-    "  walls:\n"                                      // 14
-    "    - points: [[0, 3], [0, 0], [4, 0], [4, 3]]\n"  // 15
-    "      solid_side: right\n"                       // 16
-    "    - points: [[5, 0], [6, 0], [6, 1]]\n"        // 17
-    "      closed: true\n"                            // 18
-    "      layers: 3\n"                               // 19
-    "probes:\n"                                       // 20
+    "name: dam\n"                                         // 1
+    "spacing: 0.02\n"                                     // 2
+    "time:\n"                                             // 3
+    "  end: 2.0\n"                                        // 4
+    "  output_interval: 0.1\n"                            // 5
+    "pressure:\n"                                         // 6
+    "  negative: allow\n"                                 // 7
+    "  max_iterations: 500\n"                             // 8
+    "geometry:\n"                                         // 9
+    "  fluid:\n"                                          // 10
+    "    - rectangle: {x: [0, 1], z: [0, 2]}\n"           // 11
+    "    - polygon: [[2, 0], [3, 0], [2.5, 1]]\n"         // 12
+    "      velocity: [0.5, -0.25]\n"                      // 13
+    "  walls:\n"                                          // 14
+    "    - points: [[0, 3], [0, 0], [4, 0], [4, 3]]\n"    // 15
+    "      solid_side: right\n"                           // 16
+    "    - points: [[5, 0], [6, 0], [6, 1]]\n"            // 17
+    "      closed: true\n"                                // 18
+    "      layers: 3\n"                                   // 19
+    "probes:\n"                                           // 20
     "  - {name: p_wall, kind: pressure, x: 4, z: 0.1}\n"  // 21
-    "  - {name: h1, kind: elevation, x: 2}\n"         // 22
-    "  - {name: front, kind: front}\n"                // 23
-    "limits:\n"                                       // 24
-    "  domain: {x: [-1, 5], z: [-1, 10]}\n";          // 25
+    "  - {name: h1, kind: elevation, x: 2}\n"             // 22
+    "  - {name: front, kind: front}\n"                    // 23
+    "limits:\n"                                           // 24
+    "  domain: {x: [-1, 5], z: [-1, 10]}\n";              // 25
 
 Case load(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return load_case_from_string(text, "case.yaml", overrides);
@@ -79,9 +78,7 @@ void expect_error(const std::string& text, const std::vector<std::string>& overr
   }
 }
 
-void expect_error(const std::string& text, const Expected& want) {
-  expect_error(text, {}, want);
-}
+void expect_error(const std::string& text, const Expected& want) { expect_error(text, {}, want); }
 
 // ---- valid input -----------------------------------------------------------------------------
 
@@ -183,11 +180,10 @@ TEST(CaseLoader, LoadsFromFile) {
 // ---- errors ----------------------------------------------------------------------------------
 
 TEST(CaseLoaderErrors, UnknownKeySuggestsNearest) {
-  expect_error(edited("  output_interval: 0.1", "  output_intervall: 0.1"),
-               {"case.yaml", 5, "time.output_intervall",
-                "unknown key; did you mean 'output_interval'?"});
-  expect_error(edited("name: dam", "nmae: dam"),
-               {"case.yaml", 1, "nmae", "did you mean 'name'?"});
+  expect_error(
+      edited("  output_interval: 0.1", "  output_intervall: 0.1"),
+      {"case.yaml", 5, "time.output_intervall", "unknown key; did you mean 'output_interval'?"});
+  expect_error(edited("name: dam", "nmae: dam"), {"case.yaml", 1, "nmae", "did you mean 'name'?"});
 }
 
 TEST(CaseLoaderErrors, UnknownKeyFarFromAnyListsValidKeys) {
@@ -209,8 +205,9 @@ TEST(CaseLoaderErrors, WrongType) {
                {"case.yaml", 4, "time.end", "expected a number, got a list"});
   expect_error(edited("  max_iterations: 500", "  max_iterations: 2.5"),
                {"case.yaml", 8, "pressure.max_iterations", "expected an integer, got '2.5'"});
-  expect_error(edited("    - rectangle: {x: [0, 1], z: [0, 2]}", "    - rectangle: {x: [0, q], z: [0, 2]}"),
-               {"case.yaml", 11, "geometry.fluid[0].rectangle.x[1]", "expected a number"});
+  expect_error(
+      edited("    - rectangle: {x: [0, 1], z: [0, 2]}", "    - rectangle: {x: [0, q], z: [0, 2]}"),
+      {"case.yaml", 11, "geometry.fluid[0].rectangle.x[1]", "expected a number"});
   expect_error(edited("      closed: true", "      closed: maybe"),
                {"case.yaml", 18, "geometry.walls[1].closed", "expected true or false"});
   expect_error(edited("time:\n  end: 2.0\n  output_interval: 0.1\n", "time: 5\n"),
@@ -273,7 +270,8 @@ TEST(CaseLoaderErrors, BadPolygon) {
   expect_error(edited("[[2, 0], [3, 0], [2.5, 1]]", "[[0, 0], [1, 0]]"),
                {"case.yaml", 12, "geometry.fluid[1].polygon", "at least 3"});
   // Simple but non-convex: accepted.
-  EXPECT_NO_THROW(load(edited("[[2, 0], [3, 0], [2.5, 1]]", "[[0, 0], [2, 0], [1, 0.5], [2, 1], [0, 1]]")));
+  EXPECT_NO_THROW(
+      load(edited("[[2, 0], [3, 0], [2.5, 1]]", "[[0, 0], [2, 0], [1, 0.5], [2, 1], [0, 1]]")));
 }
 
 TEST(CaseLoaderErrors, BadWall) {
@@ -342,11 +340,21 @@ TEST(CaseLoaderOverrides, CreatesKeysAndMaps) {
   EXPECT_EQ(c.mps.re_laplacian, 3.5);
 }
 
+TEST(CaseLoaderOverrides, BuildAnEmptyFile) {
+  const Case c = load(
+      "", {"spacing=0.1", "time.end=1", "geometry.fluid=[{rectangle: {x: [0, 1], z: [0, 1]}}]"});
+  EXPECT_EQ(c.spacing, 0.1);
+  ASSERT_EQ(c.fluid_blocks.size(), 1u);
+  EXPECT_EQ(c.fluid_blocks[0].line, 0);  // from an override: no line in the file
+  expect_error("", {"spacing=0.1", "time.end=1"}, {"--set", 0, "geometry", "required key missing"});
+}
+
 TEST(CaseLoaderOverrides, ErrorsNameTheOverride) {
   expect_error(kValid, {"time.end=abc"}, {"--set", 0, "time.end", "expected a number, got 'abc'"});
   expect_error(kValid, {"time.end=-2"}, {"--set", 0, "time.end", "must be > 0"});
   expect_error(kValid, {"time.ennd=2"}, {"--set", 0, "time.ennd", "did you mean 'end'?"});
-  expect_error(kValid, {"probes.5.x=1"}, {"--set", 0, "probes.5.x", "index 5 out of range (3 items)"});
+  expect_error(kValid, {"probes.5.x=1"},
+               {"--set", 0, "probes.5.x", "index 5 out of range (3 items)"});
   expect_error(kValid, {"probes.a.x=1"}, {"--set", 0, "probes.a.x", "index"});
   expect_error(kValid, {"time.end"}, {"--set", 0, "time.end", "expected key=value"});
   expect_error(kValid, {"=3"}, {"--set", 0, "=3", "expected key=value"});
@@ -411,10 +419,10 @@ void expect_same(const Case& a, const Case& b) {
 
 TEST(CaseLoaderRoundTrip, ResolvedYamlReproducesCase) {
   // Awkward doubles and text, to test exact round trip and quoting.
-  const Case a = load(kValid, {"spacing=0.1234567890123456789", "gravity=9.80665",
-                               "fluid.kinematic_viscosity=1.0034e-6", "time.end=0.3",
-                               "description='yes: [not a list] # or a comment'", "name='123'",
-                               "threads=4"});
+  const Case a =
+      load(kValid, {"spacing=0.1234567890123456789", "gravity=9.80665",
+                    "fluid.kinematic_viscosity=1.0034e-6", "time.end=0.3",
+                    "description='yes: [not a list] # or a comment'", "name='123'", "threads=4"});
   const std::string yaml = resolved_case_yaml(a);
   const Case b = load(yaml);
   expect_same(a, b);
@@ -526,11 +534,20 @@ TEST(CaseLoaderRobustness, SelfReferencingAliasesAndDeepNesting) {
 
 TEST(CaseLoaderRobustness, RandomOverridesOnlyRaiseInputError) {
   std::mt19937 rng(777);
-  const std::vector<std::string> paths{"time.end", "probes.0", "probes.9.x", "geometry.fluid.0",
-                                       "geometry.walls.1.points", "limits.domain.x", "mps",
-                                       "geometry", "spacing.a.b", "probes.0.name", ""};
-  const std::vector<std::string> values{"", "1", "-1", "[", "[1, 2]", "{a: 1}", "~", "nan",
-                                        "true", "[[0,0],[1,1]]", "'x'", "{x: [0]}", "&a [*a]"};
+  const std::vector<std::string> paths{"time.end",
+                                       "probes.0",
+                                       "probes.9.x",
+                                       "geometry.fluid.0",
+                                       "geometry.walls.1.points",
+                                       "limits.domain.x",
+                                       "mps",
+                                       "geometry",
+                                       "spacing.a.b",
+                                       "probes.0.name",
+                                       ""};
+  const std::vector<std::string> values{"",       "1",        "-1",     "[",    "[1, 2]",
+                                        "{a: 1}", "~",        "nan",    "true", "[[0,0],[1,1]]",
+                                        "'x'",    "{x: [0]}", "&a [*a]"};
   for (int i = 0; i < 300; ++i) {
     std::string o = paths[rng() % paths.size()];
     if (rng() % 8 != 0) o += "=" + values[rng() % values.size()];

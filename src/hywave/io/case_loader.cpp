@@ -308,6 +308,10 @@ void apply_override(YAML::Node& root, const std::string& text, SourceContext& ct
   for (std::string seg; std::getline(ss, seg, '.');) segments.push_back(seg);
   if (path.back() == '.') segments.push_back("");
 
+  if (!root.IsDefined() || root.IsNull()) {
+    root = YAML::Node(YAML::NodeType::Map);  // an empty file: overrides build the case
+    ctx.add_override_node(root);
+  }
   YAML::Node cur = root;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const std::string& seg = segments[i];
@@ -323,8 +327,7 @@ void apply_override(YAML::Node& root, const std::string& text, SourceContext& ct
       if (!parse_index(seg, index)) {
         throw InputError("--set", 0, path,
                          fmt::format("'{}' is a list; expected an item index, got '{}'",
-                                     fmt::join(segments.begin(), segments.begin() + i, "."),
-                                     seg));
+                                     fmt::join(segments.begin(), segments.begin() + i, "."), seg));
       }
       if (index >= cur.size()) {
         throw InputError("--set", 0, path,
@@ -346,7 +349,8 @@ void apply_override(YAML::Node& root, const std::string& text, SourceContext& ct
   }
 }
 
-Case load_tree(YAML::Node& root, const std::string& file, const std::vector<std::string>& overrides) {
+Case load_tree(YAML::Node& root, const std::string& file,
+               const std::vector<std::string>& overrides) {
   SourceContext ctx(file);
   try {
     for (const auto& o : overrides) apply_override(root, o, ctx);

@@ -82,8 +82,7 @@ class MapReader {
   Vec2 pair(const std::string& key, Vec2 fallback);
   /// A required list of [x, z] pairs with at least `min_count` items.
   std::vector<Vec2> points(const std::string& key, std::size_t min_count);
-  std::optional<std::vector<Vec2>> optional_points(const std::string& key,
-                                                   std::size_t min_count);
+  std::optional<std::vector<Vec2>> optional_points(const std::string& key, std::size_t min_count);
   /// A nested mapping, if present (always, as a dry reader, in a dry run).
   std::optional<MapReader> map(const std::string& key);
   /// Calls `item` for each mapping in the list under `key` (once, dry, in a dry run).
