@@ -186,6 +186,16 @@ TEST(CaseLoaderErrors, UnknownKeySuggestsNearest) {
   expect_error(edited("name: dam", "nmae: dam"), {"case.yaml", 1, "nmae", "did you mean 'name'?"});
 }
 
+TEST(CaseLoaderErrors, MisspeltRequiredKeyIsReportedAsMisspelt) {
+  expect_error(edited("geometry:", "geomtry:"),
+               {"case.yaml", 9, "geomtry", "unknown key; did you mean 'geometry'?"});
+  expect_error(edited("  end: 2.0", "  edn: 2.0"),
+               {"case.yaml", 4, "time.edn", "unknown key; did you mean 'end'?"});
+  // A valid key near the missing one is not taken for a misspelling.
+  expect_error(edited("{x: [0, 1], z: [0, 2]}", "{z: [0, 2]}"),
+               {"case.yaml", 11, "geometry.fluid[0].rectangle.x", "required key missing"});
+}
+
 TEST(CaseLoaderErrors, UnknownKeyFarFromAnyListsValidKeys) {
   try {
     load(edited("  end: 2.0", "  end: 2.0\n  banana: 1"));

@@ -97,7 +97,7 @@ std::string polygon_problem(const std::vector<Vec2>& p) {
 Vec2 read_interval(MapReader& r, const std::string& key) {
   const bool present = r.has(key);
   if (r.dry_run()) return {0.0, 1.0};
-  if (!present) r.fail(key, "required key missing");
+  if (!present) r.fail_missing(key);
   const Vec2 v = r.pair(key, {});
   if (!(v.x < v.z)) {
     r.fail(key, fmt::format("must be increasing (got [{}, {}])", format_number(v.x),
@@ -221,7 +221,7 @@ ProbeSpec read_probe(MapReader& r) {
   if (p.name == "t") r.fail("name", "'t' is reserved for the time column");
   const bool needs_x = p.kind != "front", needs_z = p.kind == "pressure";
   const auto check = [&](const char* key, const std::optional<double>& value, bool needed) {
-    if (needed && !value) r.fail(key, "required key missing");
+    if (needed && !value) r.fail_missing(key);
     if (!needed && value) r.fail(key, "not allowed for kind '" + p.kind + "'");
   };
   check("x", x, needs_x);
@@ -254,10 +254,10 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
   if (auto r = root.map("mps")) read_mps(*r, c.mps);
   if (auto r = root.map("pressure")) read_pressure(*r, c.pressure);
   std::optional<MapReader> time = root.map("time");
-  if (!time && !root.dry_run()) root.fail("time", "required key missing");
+  if (!time && !root.dry_run()) root.fail_missing("time");
   read_time(*time, c.time);
   std::optional<MapReader> geometry = root.map("geometry");
-  if (!geometry && !root.dry_run()) root.fail("geometry", "required key missing");
+  if (!geometry && !root.dry_run()) root.fail_missing("geometry");
   geometry->list("fluid", true,
                  [&](MapReader& r, int) { c.fluid_blocks.push_back(read_fluid_block(r)); });
   geometry->list("walls", false, [&](MapReader& r, int) { c.walls.push_back(read_wall(r)); });
@@ -352,6 +352,8 @@ void apply_override(YAML::Node& root, const std::string& text, SourceContext& ct
 Case load_tree(YAML::Node& root, const std::string& file,
                const std::vector<std::string>& overrides) {
   SourceContext ctx(file);
+  static const std::vector<std::string> known = known_case_keys();
+  ctx.set_known_keys(known);
   try {
     for (const auto& o : overrides) apply_override(root, o, ctx);
     Case c;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -59,6 +60,18 @@ void SourceContext::add_override_node(const YAML::Node& node) {
 bool SourceContext::from_override(const YAML::Node& node) const {
   return std::any_of(override_nodes_.begin(), override_nodes_.end(),
                      [&](const YAML::Node& o) { return o.is(node); });
+}
+
+bool SourceContext::is_known_key(const std::string& key_path) const {
+  if (known_keys_.empty()) return true;
+  std::string schema_path;  // "probes[2].x" -> "probes[].x"
+  for (std::size_t i = 0; i < key_path.size(); ++i) {
+    schema_path += key_path[i];
+    if (key_path[i] == '[') {
+      while (i + 1 < key_path.size() && key_path[i + 1] != ']') ++i;
+    }
+  }
+  return std::find(known_keys_.begin(), known_keys_.end(), schema_path) != known_keys_.end();
 }
 
 int SourceContext::line_of(const YAML::Node& node) const {
@@ -217,7 +230,7 @@ const MapReader::Entry* MapReader::find(const std::string& key) const {
 
 const MapReader::Entry& MapReader::require(const std::string& key) const {
   const Entry* e = find(key);
-  if (!e) fail(key, "required key missing");
+  if (!e) fail_missing(key);
   return *e;
 }
 
@@ -347,6 +360,24 @@ void MapReader::list(const std::string& key, bool required,
   }
 }
 
+namespace {
+/// A key close enough to `candidate` to be a misspelling of it.
+bool looks_like(const std::string& key, const std::string& candidate) {
+  const int close = std::max<int>(1, static_cast<int>(std::min(key.size(), candidate.size())) / 3);
+  return edit_distance(key, candidate) <= close;
+}
+}  // namespace
+
+void MapReader::fail_missing(const std::string& key) const {
+  for (const auto& k : entry_order_) {
+    if (k == key || !looks_like(k, key) || ctx_->is_known_key(key_path(k))) continue;
+    const Entry& e = entries_.at(k);
+    ctx_->fail(e.key.Mark().line >= 0 ? e.key : e.value, key_path(k),
+               "unknown key; did you mean '" + key + "'?");
+  }
+  fail(key, "required key missing");
+}
+
 void MapReader::finish() const {
   if (dry_run()) return;
   for (const auto& key : entry_order_) {
@@ -357,12 +388,11 @@ void MapReader::finish() const {
       const int dist = edit_distance(key, d);
       if (dist < best_distance) best_distance = dist, best = d;
     }
-    const int close = std::max<int>(1, static_cast<int>(std::min(key.size(), best.size())) / 3);
     std::vector<std::string> valid;
     for (const auto& d : declared_) {
       if (std::find(valid.begin(), valid.end(), d) == valid.end()) valid.push_back(d);
     }
-    const std::string message = best_distance <= close
+    const std::string message = !best.empty() && looks_like(key, best)
                                     ? "unknown key; did you mean '" + best + "'?"
                                     : "unknown key (valid keys: " + join(valid) + ")";
     const Entry& e = entries_.at(key);

@@ -25,6 +25,10 @@ class SourceContext {
   const std::string& file() const { return file_; }
   /// Registers `node` and everything below it as coming from an override.
   void add_override_node(const YAML::Node& node);
+  /// Every valid key path ("probes[].x"), to tell a misspelt key from a valid one not yet read.
+  void set_known_keys(std::vector<std::string> keys) { known_keys_ = std::move(keys); }
+  /// True when `key_path` ("probes[2].x") is a valid key; always true without a key list.
+  bool is_known_key(const std::string& key_path) const;
   /// 1-based line of `node`; 0 for override nodes and nodes without a position.
   int line_of(const YAML::Node& node) const;
   /// Throws InputError at `node`'s location.
@@ -35,6 +39,7 @@ class SourceContext {
   bool from_override(const YAML::Node& node) const;
   std::string file_;
   std::vector<YAML::Node> override_nodes_;
+  std::vector<std::string> known_keys_;
 };
 
 /// A numeric interval: bounds are optional, each inclusive or exclusive.
@@ -91,6 +96,9 @@ class MapReader {
 
   /// Throws InputError for `key` of this mapping (at the key's value, or the mapping itself).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  /// Throws "required key missing" for `key`, or, when the mapping holds an unknown key that
+  /// looks like a misspelling of it, "unknown key; did you mean ..." at that key.
+  [[noreturn]] void fail_missing(const std::string& key) const;
   /// Reports the first key that no accessor declared.
   void finish() const;
 
