@@ -370,7 +370,7 @@ TEST(CaseLoaderOverrides, ErrorsNameTheOverride) {
   expect_error(kValid, {"=3"}, {"--set", 0, "=3", "expected key=value"});
   expect_error(kValid, {"time..end=3"}, {"--set", 0, "time..end", "empty key segment"});
   expect_error(kValid, {"spacing.x=3"}, {"--set", 0, "spacing.x", "single value"});
-  expect_error(kValid, {"time.end=[1"}, {"--set", 1, "", ""});
+  expect_error(kValid, {"time.end=[1"}, {"--set", 0, "time.end", "cannot parse value"});
 }
 
 // ---- round trip and keys ---------------------------------------------------------------------

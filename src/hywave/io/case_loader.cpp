@@ -301,7 +301,12 @@ void apply_override(YAML::Node& root, const std::string& text, SourceContext& ct
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError("--set", 0, text, "expected key=value");
   const std::string path = text.substr(0, eq);
-  const YAML::Node value = parse_yaml(text.substr(eq + 1), "--set");
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set", 0, path, "cannot parse value: " + e.msg);
+  }
 
   std::vector<std::string> segments;
   std::stringstream ss(path);
