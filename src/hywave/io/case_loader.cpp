@@ -16,13 +16,9 @@
 
 #include "hywave/errors.hpp"
 #include "hywave/io/schema_reader.hpp"
+#include "hywave/pressure/solver.hpp"
 
 namespace hywave {
-
-const std::vector<std::string>& pressure_solver_names() {
-  static const std::vector<std::string> names{"cg_jacobi"};
-  return names;
-}
 
 namespace {
 
@@ -34,6 +30,7 @@ using io_detail::MapReader;
 using io_detail::SourceContext;
 
 const std::vector<std::string> kNegativePressure{"clamp", "allow"};
+const std::vector<std::string> kPressureSources{"mixed", "number_density"};
 const std::vector<std::string> kSolidSides{"auto", "left", "right"};
 const std::vector<std::string> kProbeKinds{"pressure", "elevation", "front"};
 
@@ -126,7 +123,8 @@ void read_mps(MapReader& r, MpsParameters& m) {
 }
 
 void read_pressure(MapReader& r, PressureParameters& p) {
-  p.solver = r.choice("solver", p.solver, pressure_solver_names());
+  p.solver = r.choice("solver", p.solver, pressure::pressure_solver_names());
+  p.source = r.choice("source", p.source, kPressureSources);
   p.tolerance = r.number("tolerance", p.tolerance, between(0.0, false, 0.1, false));
   p.max_iterations = r.integer("max_iterations", p.max_iterations, 1);
   p.relaxation = r.number("relaxation", p.relaxation, between(0.0, false, 1.0, true));
@@ -446,6 +444,7 @@ std::string resolved_case_yaml(const Case& c) {
 
   out << YAML::Key << "pressure" << YAML::Value << YAML::BeginMap;
   emit_name(out, "solver", c.pressure.solver);
+  emit_name(out, "source", c.pressure.source);
   emit_number(out, "tolerance", c.pressure.tolerance);
   out << YAML::Key << "max_iterations" << YAML::Value << c.pressure.max_iterations;
   emit_number(out, "relaxation", c.pressure.relaxation);

@@ -24,7 +24,4 @@ std::string resolved_case_yaml(const Case& c);
 /// ("time"), their keys, and list items written "[]". Generated from the reader itself.
 std::vector<std::string> known_case_keys();
 
-/// Names accepted by pressure.solver (until the pressure-solver registry provides them).
-const std::vector<std::string>& pressure_solver_names();
-
 }  // namespace hywave
