@@ -17,8 +17,10 @@ struct FluidProperties {
 
 /// MPS model constants (Koshizuka & Oka 1996; Koshizuka et al. 1998).
 struct MpsParameters {
-  double re_number_density = 2.1;   ///< influence radius for n and the gradient [l0]
-  double re_laplacian = 4.0;        ///< influence radius for the Laplacian [l0]
+  // 3.1 l0 for both radii (instead of the classic 2.1 and 4.0) keeps a still tank calm with the
+  // mixed source term; with 2.1 the wall/free-surface corner drives a growing circulation.
+  double re_number_density = 3.1;   ///< influence radius for n and the gradient [l0]
+  double re_laplacian = 3.1;        ///< influence radius for the Laplacian [l0]
   double surface_threshold = 0.97;  ///< beta: free surface where n* < beta n0 [-]
   double collision_distance = 0.5;  ///< particles closer than this are pushed apart [l0]
   double collision_restitution = 0.2;  ///< restitution coefficient of that collision [-]
@@ -32,7 +34,7 @@ struct PressureParameters {
   /// Source term of the PPE: "number_density" (Koshizuka et al. 1998) or "mixed" (velocity
   /// divergence plus a weighted number-density term, Tanaka & Masunaga 2010).
   std::string source = "mixed";
-  double relaxation = 0.2;           ///< gamma: weight of the number-density source term [-]
+  double relaxation = 0.05;          ///< gamma: weight of the number-density source term [-]
   double compressibility = 1.0e-8;   ///< alpha: artificial compressibility [1/Pa]
   std::string negative = "clamp";    ///< "clamp": negative pressure set to zero; "allow"
 };

@@ -72,22 +72,33 @@ void update_number_density(ParticleSet& s, const NeighborList& nl, double re_n) 
 }
 
 void pressure_correction(ParticleSet& s, const NeighborList& nl, const ReferenceValues& ref,
-                         double density, double dt, std::vector<Vec2>& grad) {
+                         double density, double gravity, double dt, std::vector<Vec2>& grad,
+                         std::vector<double>& min_scratch) {
   const std::size_t n = s.size();
   grad.resize(n);
   const double re2 = ref.re_n * ref.re_n;
   const auto& p = s.pressure;
   auto carries_pressure = [&](std::size_t j) { return s.kind[j] != Kind::Dummy; };
+  // Neighbourhood minimum P^_i of K&O 1996 eq. (13), for every particle that carries pressure.
+  auto& p_min = min_scratch;
+  p_min.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double m = p[i];
+    for (std::uint32_t j : nl.of(i))
+      if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2) m = std::min(m, p[j]);
+    p_min[i] = m;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid) continue;
-    double p_min = p[i];
-    for (std::uint32_t j : nl.of(i))
-      if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2)
-        p_min = std::min(p_min, p[j]);
-    grad[i] = gradient_at(
-        i, s.position, nl, [&](std::size_t j) { return p[j]; }, p_min, ref.re_n, ref.n0,
-        carries_pressure);
+    // Dummies take the hydrostatic extrapolation P_j = P_i + rho g (z_i - z_j), as in the PPE.
+    const double rho_g = density * gravity;
+    auto pressure_seen = [&](std::size_t j) {
+      return s.kind[j] == Kind::Dummy ? p[i] + rho_g * (s.position[i].z - s.position[j].z) : p[j];
+    };
+    grad[i] = gradient_at(i, s.position, nl, pressure_seen, p_min[i], ref.re_n, ref.n0,
+                          [](std::size_t) { return true; });
   }
   const double f = dt / density;
 #pragma omp parallel for schedule(static)

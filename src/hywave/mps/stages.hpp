@@ -28,9 +28,12 @@ void collisions(ParticleSet& s, const NeighborList& nl, double distance, double 
 void update_number_density(ParticleSet& s, const NeighborList& nl, double re_n);
 
 /// u^{n+1} = u* - dt/rho grad P, r^{n+1} = r* + dt (u^{n+1} - u*) for fluid particles, with the
-/// stabilised gradient of K&O 1996 eq. (13) (P_j - min_neighbourhood P). Dummies carry no pressure
-/// and are left out. Reads position, pressure, kind; writes velocity and position.
+/// stabilised gradient of K&O 1996 eq. (13) (P_j - min_neighbourhood P). Dummies carry no
+/// pressure of their own: particle i sees them at its hydrostatic extrapolation, as in the PPE.
+/// Reads position, pressure, kind; writes velocity and position.
 void pressure_correction(ParticleSet& s, const NeighborList& nl, const ReferenceValues& ref,
-                         double density, double dt, std::vector<Vec2>& grad_scratch);
+                         double density, double gravity, double dt,
+                         std::vector<Vec2>& grad_scratch,
+                         std::vector<double>& min_scratch);
 
 }  // namespace hywave::mps

@@ -14,7 +14,8 @@ void detect_free_surface(ParticleSet& s, double n0, double beta) {
 }
 
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
-                  const PressureParameters& p, double density, double dt, PpeSystem& sys) {
+                  const PressureParameters& p, double density, double gravity, double dt,
+                  PpeSystem& sys) {
   const std::size_t n = s.size();
   sys.row_of.resize(n);
   sys.particle_of.clear();
@@ -60,15 +61,21 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     std::uint32_t k = a.row_start[r];
     const std::uint32_t diag = k++;
     double sum_w = 0.0;
+    double hydro = 0.0;
     double div = 0.0;  // sum_j (u_j - u_i).r_ij / r^2 w, over all kinds (dummies carry wall velocity)
     for (std::uint32_t j : nl.of(i)) {
       const Vec2 d = pos[j] - pos[i];
       const double r2 = norm2(d);
       if (mixed && r2 < re_n2)
         div += dot(vel[j] - vel[i], d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
-      if (s.kind[j] == Kind::Dummy) continue;
       if (r2 >= re2) continue;
       const double w = mps::weight(std::sqrt(r2), ref.re_lap);
+      if (s.kind[j] == Kind::Dummy) {
+        // Dummy pressure extrapolated hydrostatically from i: P_j = P_i + rho g (z_i - z_j),
+        // a Neumann condition dP/dn = rho g.n at the wall; it goes to the right-hand side.
+        hydro += w * (pos[i].z - pos[j].z);
+        continue;
+      }
       sum_w += w;
       if (sys.row_of[j] >= 0) {
         a.col[k] = static_cast<std::uint32_t>(sys.row_of[j]);
@@ -78,7 +85,8 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     }
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
-    sys.b[r] = nd_weight * (s.number_density[i] - ref.n0) + div_weight * (mps::kDim / ref.n0) * div;
+    sys.b[r] = c * density * gravity * hydro + nd_weight * (s.number_density[i] - ref.n0) +
+               div_weight * (mps::kDim / ref.n0) * div;
     sys.x[r] = s.pressure[i];
   }
 }

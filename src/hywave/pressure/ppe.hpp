@@ -16,7 +16,9 @@
 // (K&O 1996, eq. 12 applied to a vector), which keeps the pressure of a still or slowly
 // deforming fluid free of the noise the number-density term alone produces.
 //
-// with P_j = 0 on free-surface particles (Dirichlet) and dummy particles left out. The matrix is
+// with P_j = 0 on free-surface particles (Dirichlet) and, for dummy particles behind a wall, the
+// hydrostatic extrapolation P_j = P_i + rho g (z_i - z_j) (a Neumann condition dP/dn = rho g.n
+// on the wall, as in Amaro Junior et al.'s PolyMPS), whose terms move to the right-hand side. The matrix is
 // symmetric positive definite (w_ij = w_ji), so conjugate gradients apply.
 #pragma once
 #include <cstdint>
@@ -44,7 +46,8 @@ struct PpeSystem {
 /// Assemble the system into `sys`, reusing its buffers; x is seeded with the particles' current
 /// pressure (warm start).
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
-                  const PressureParameters& p, double density, double dt, PpeSystem& sys);
+                  const PressureParameters& p, double density, double gravity, double dt,
+                  PpeSystem& sys);
 
 /// Write the solution back: unknowns from x, surface particles 0, dummies 0; negative pressure
 /// clamped to zero when p.negative == "clamp".

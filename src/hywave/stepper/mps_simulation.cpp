@@ -100,7 +100,8 @@ StepReport MpsSimulation::advance(double dt) {
   }
   {
     ScopedTimer t(times_.ppe_assembly);
-    pressure::assemble_ppe(s, neighbors_, ref_, c.pressure, c.fluid.density, dt, ppe_);
+    pressure::assemble_ppe(s, neighbors_, ref_, c.pressure, c.fluid.density, c.gravity, dt,
+                           ppe_);
   }
   {
     ScopedTimer t(times_.ppe_solve);
@@ -118,7 +119,8 @@ StepReport MpsSimulation::advance(double dt) {
   }
   {
     ScopedTimer t(times_.correction);
-    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, dt, scratch_vec_);
+    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, c.gravity, dt, scratch_vec_,
+                             scratch_dbl_);
   }
   time_ += dt;
   ++steps_;

@@ -76,6 +76,7 @@ class MpsSimulation {
   std::size_t n_fluid_initial_ = 0;
   std::vector<Vec2> built_at_;  // positions when the neighbour list was built
   std::vector<Vec2> scratch_vec_;
+  std::vector<double> scratch_dbl_;
   std::vector<std::uint8_t> lost_flag_;
 };
 
