@@ -1,0 +1,521 @@
+#!/usr/bin/python3
+"""Run the hywave validation cases, compute their metrics and write docs/VALIDATION.md.
+
+  validate.py [--build DIR] [--quick] [--only NAME] [--rerun] [--end-time T] [--threads N]
+
+Cases (NAME): hydrostatic, dambreak, bem. Runs go to out/validation/<run> (--quick:
+out/validation/quick/<run>). A run is reused when its summary.json is newer than the case file
+and the hywave binary and it was made with the same arguments, unless --rerun. Figures go to
+docs/figures/, the report to docs/VALIDATION.md.
+
+--quick uses coarser and shorter settings, for development; the default is the full set.
+--end-time caps every run's simulated time (development only; the report says so).
+
+Exit status: non-zero when a run or tool failed (the report is still written with what there
+is). PASS/FAIL of the metrics never changes the exit status; the report states them.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import re
+import shlex
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+ROOT = os.path.dirname(HERE)
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import hywave_io  # noqa: E402
+import render  # noqa: E402
+
+CASES = ["hydrostatic", "dambreak", "bem"]
+
+# Targets (fixed by the validation plan, not by the results).
+HYDRO_BOTTOM_REL_TOL = 0.02
+HYDRO_SLOPE_TOL = 0.02
+HYDRO_R2_MIN = 0.999
+HYDRO_FLAT_TOL_SPACINGS = 0.5
+DAMBREAK_REL_TOL = 0.05
+DAMBREAK_T_MAX = 3.0
+DAMBREAK_L = 0.146          # column width [m] of examples/dambreak.yaml
+HYDRO_DEPTH = 0.5           # water depth [m] of examples/hydrostatic.yaml, surface at z = 0
+FINE_RUN_BUDGET_S = 600.0   # the finest dam-break resolution runs only if estimated under this
+
+SETTINGS = {
+    # name: dict of settings per mode
+    "full": {
+        "hydrostatic": {"set": {}, "end": 2.0, "avg": (1.0, 2.0)},
+        "dambreak": {"end": 0.4, "spacings": [0.0073, 0.00365], "optional": [0.001825],
+                     "primary": 0.00365},
+    },
+    "quick": {
+        "hydrostatic": {"set": {"spacing": 0.02}, "end": 1.0, "avg": (0.5, 1.0)},
+        "dambreak": {"end": 0.26, "spacings": [0.0073], "optional": [], "primary": 0.0073},
+    },
+}
+
+
+def pf(ok):
+    return "PASS" if ok else "FAIL"
+
+
+def fmt_s(s):
+    if s is None or not np.isfinite(s):
+        return "?"
+    if s < 60:
+        return f"{s:.1f} s"
+    return f"{int(s // 60)} min {s % 60:.0f} s"
+
+
+def parse_duration(text):
+    """'1h41m', '5m38s', '13s' -> seconds."""
+    total, found = 0.0, False
+    for num, unit in re.findall(r"([0-9.]+)([hms])", text):
+        total += float(num) * {"h": 3600, "m": 60, "s": 1}[unit]
+        found = True
+    return total if found else None
+
+
+class Runner:
+    def __init__(self, args):
+        self.args = args
+        self.build = os.path.abspath(args.build)
+        self.hywave = os.path.join(self.build, "hywave")
+        self.mode = "quick" if args.quick else "full"
+        base = os.path.join(ROOT, "out", "validation")
+        self.out_base = os.path.join(base, "quick") if args.quick else base
+        self.failures = []   # (name, message)
+        self.env = dict(os.environ, OMP_NUM_THREADS=str(args.threads))
+
+    def cmd(self, case_file, outdir, end, sets):
+        c = [self.hywave, "run", case_file, "-o", outdir, "--end-time", repr(end),
+             "--threads", str(self.args.threads)]
+        for k, v in sets.items():
+            c += ["--set", f"{k}={v}"]
+        return c
+
+    def check_estimate(self, case_file, end, sets):
+        c = [self.hywave, "check", case_file, "--set", f"time.end={end!r}"]
+        for k, v in sets.items():
+            c += ["--set", f"{k}={v}"]
+        p = subprocess.run(c, capture_output=True, text=True, env=self.env)
+        m = re.search(r"estimated wall time: (\S+)", p.stdout)
+        return parse_duration(m.group(1)) if m else None
+
+    def run(self, name, case_file, end, sets):
+        """Run (or reuse) one case; returns (outdir, summary or None, ran: bool)."""
+        case_file = os.path.join(ROOT, case_file)
+        outdir = os.path.join(self.out_base, name)
+        cmd = self.cmd(case_file, outdir, end, sets)
+        stamp = os.path.join(outdir, "validate_args.json")
+        summary_path = os.path.join(outdir, "summary.json")
+        rel_cmd = [os.path.relpath(a, ROOT) if os.path.isabs(a) else a for a in cmd]
+        if not self.args.rerun and os.path.exists(summary_path) and os.path.exists(stamp):
+            try:
+                with open(stamp) as f:
+                    same = json.load(f) == rel_cmd
+            except (OSError, ValueError):
+                same = False
+            newer = os.path.getmtime(summary_path) > max(os.path.getmtime(case_file),
+                                                          os.path.getmtime(self.hywave))
+            if same and newer:
+                s = hywave_io.read_summary(outdir)
+                print(f"[validate] {name}: reusing {os.path.relpath(outdir, ROOT)}", flush=True)
+                self._note_status(name, s)
+                return outdir, s, rel_cmd
+        os.makedirs(outdir, exist_ok=True)
+        print(f"[validate] {name}: {' '.join(shlex.quote(a) for a in rel_cmd)}", flush=True)
+        t0 = time.time()
+        with open(os.path.join(outdir, "hywave.log"), "w") as log:
+            p = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=self.env, cwd=ROOT)
+        print(f"[validate] {name}: exit {p.returncode} after {time.time() - t0:.1f} s", flush=True)
+        s = None
+        if os.path.exists(summary_path) and os.path.getmtime(summary_path) >= t0 - 1:
+            s = hywave_io.read_summary(outdir)
+            if p.returncode == 0:
+                with open(stamp, "w") as f:
+                    json.dump(rel_cmd, f)
+        if s is None:
+            self.failures.append((name, f"hywave exited {p.returncode} without a summary.json "
+                                        f"(see {os.path.relpath(outdir, ROOT)}/hywave.log)"))
+        else:
+            self._note_status(name, s)
+        return outdir, s, rel_cmd
+
+    def _note_status(self, name, s):
+        if s.get("status") != "completed":
+            self.failures.append((name, f"status {s.get('status')!r}: {s.get('message')}"))
+
+
+def run_info_lines(label, outdir, s, cmd):
+    if s is None:
+        return [f"- {label}: **no summary** (run failed to start or crashed)", ""]
+    n = s.get("n_particles", {})
+    spacing = hywave_io.read_case_value(outdir, "spacing")
+    return [
+        f"- {label}: `{' '.join(shlex.quote(a) for a in cmd)}`",
+        f"  - status: {s.get('status')} ({s.get('message')})",
+        f"  - spacing {spacing} m; particles: {n.get('fluid')} fluid, {n.get('wall')} wall, "
+        f"{n.get('dummy')} dummy, {n.get('total')} total",
+        f"  - simulated to t = {s.get('t_end')} s in {s.get('n_steps')} steps; wall time "
+        f"{fmt_s(s.get('wall_time_s'))} on {s.get('threads', '?')} thread(s); "
+        f"{s.get('us_per_particle_step', float('nan')):.3g} us per particle-step; "
+        f"mean PPE iterations {s.get('ppe_iterations_mean', float('nan')):.1f}; "
+        f"lost particles {s.get('lost_particles')}",
+        "",
+    ]
+
+
+# ---------------------------------------------------------------------------------------------
+def validate_hydrostatic(r, figdir):
+    cfg = SETTINGS[r.mode]["hydrostatic"]
+    end = r.args.end_time if r.args.end_time else cfg["end"]
+    t0, t1 = cfg["avg"]
+    if r.args.end_time:
+        t0, t1 = end / 2, end
+    outdir, s, cmd = r.run("hydrostatic", "examples/hydrostatic.yaml", end, cfg["set"])
+    lines = ["## Hydrostatic tank", "",
+             "Still water 1 m long, h = 0.5 m deep (examples/hydrostatic.yaml), at rest.", ""]
+    lines += run_info_lines("run", outdir, s, cmd)
+    if s is None or not os.path.exists(os.path.join(outdir, "probes.csv")):
+        return lines + ["No probe data: metrics not computed.", ""]
+    rho = float(hywave_io.read_case_value(outdir, "fluid.density", 1000.0))
+    g = float(hywave_io.read_case_value(outdir, "gravity", 9.81))
+    spacing = float(hywave_io.read_case_value(outdir, "spacing"))
+    pr = hywave_io.read_probes(outdir)
+    defs = hywave_io.read_probe_defs(outdir)
+    t = pr["t"]
+    win = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+    lines += [f"Time window for the means: t in [{t0:g}, {t1:g}] s ({int(win.sum())} samples); "
+              f"rho = {rho:g} kg/m^3, g = {g:g} m/s^2, rho g h = {rho * g * HYDRO_DEPTH:.1f} Pa.", ""]
+    if not win.any():
+        return lines + ["The run does not reach the averaging window: metrics not computed.", ""]
+
+    res = []
+    # Bottom pressure.
+    p_ref = rho * g * HYDRO_DEPTH
+    pb = pr["p_bottom"][win]
+    pb_mean = float(np.nanmean(pb))
+    rel = abs(pb_mean - p_ref) / p_ref
+    res.append(("mean bottom pressure p_bottom", f"{pb_mean:.1f} Pa vs rho g h = {p_ref:.1f} Pa: "
+                f"relative error {100 * rel:.2f} %", f"< {100 * HYDRO_BOTTOM_REL_TOL:g} %",
+                rel < HYDRO_BOTTOM_REL_TOL))
+    # Linearity in depth.
+    pdefs = [d for d in defs if d.get("kind") == "pressure"]
+    depth = np.array([-float(d["z"]) for d in pdefs])  # calm surface at z = 0
+    pmean = np.array([float(np.nanmean(pr[d["name"]][win])) for d in pdefs])
+    a, b = np.polyfit(depth, pmean, 1)
+    fit = a * depth + b
+    ss_res = float(np.sum((pmean - fit) ** 2))
+    ss_tot = float(np.sum((pmean - pmean.mean()) ** 2))
+    r2 = 1.0 - ss_res / ss_tot if ss_tot > 0 else float("nan")
+    slope_rel = a / (rho * g)
+    res.append(("slope of p(depth) / (rho g)", f"{slope_rel:.4f} (intercept {b:.1f} Pa)",
+                f"within 1 +- {HYDRO_SLOPE_TOL:g}", abs(slope_rel - 1) < HYDRO_SLOPE_TOL))
+    res.append(("R^2 of the linear fit", f"{r2:.6f}", f"> {HYDRO_R2_MIN:g}",
+                bool(np.isfinite(r2) and r2 > HYDRO_R2_MIN)))
+    # Flatness.
+    edefs = [d for d in defs if d.get("kind") == "elevation"]
+    eta_all = np.concatenate([pr[d["name"]] for d in edefs]) if edefs else np.zeros(0)
+    n_nan = int(np.sum(~np.isfinite(eta_all)))
+    eta_max = float(np.nanmax(np.abs(eta_all))) if eta_all.size and n_nan < eta_all.size else float("nan")
+    res.append(("max abs(eta) over t and elevation probes",
+                f"{1e3 * eta_max:.2f} mm = {eta_max / spacing:.3f} spacing"
+                + (f" ({n_nan} missing samples)" if n_nan else ""),
+                f"< {HYDRO_FLAT_TOL_SPACINGS:g} spacing",
+                bool(np.isfinite(eta_max) and eta_max < HYDRO_FLAT_TOL_SPACINGS * spacing)))
+    lost = s.get("lost_particles")
+    res.append(("lost particles", f"{lost}", "= 0", lost == 0))
+
+    lines += ["| metric | value | target | result |", "|---|---|---|---|"]
+    lines += [f"| {m} | {v} | {tg} | **{pf(ok)}** |" for m, v, tg, ok in res]
+    lines += ["", "Time-mean pressure of each probe:", "",
+              "| probe | depth [m] | mean p [Pa] | rho g depth [Pa] | rel. diff |", "|---|---:|---:|---:|---:|"]
+    for d, dep, pm in zip(pdefs, depth, pmean):
+        ref = rho * g * dep
+        lines.append(f"| {d['name']} | {dep:.3f} | {pm:.1f} | {ref:.1f} | {100 * (pm - ref) / ref:+.2f} % |")
+    lines.append("")
+
+    # Figures.
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    dd = np.linspace(0, max(depth.max(), HYDRO_DEPTH), 50)
+    ax1.plot(rho * g * dd, dd, "k-", label="rho g depth")
+    ax1.plot(a * dd + b, dd, "C1--", lw=1, label=f"fit: slope/(rho g) = {slope_rel:.4f}")
+    ax1.plot(pmean, depth, "o", color="C0", label=f"simulation, mean over [{t0:g}, {t1:g}] s")
+    ax1.invert_yaxis()
+    ax1.set_xlabel("pressure [Pa]")
+    ax1.set_ylabel("depth below calm surface [m]")
+    ax1.set_title("Hydrostatic: pressure vs depth")
+    ax1.legend(fontsize=8)
+    ax1.grid(alpha=0.3)
+    ax2.plot(t, pr["p_bottom"], "C0-", lw=0.8, label="p_bottom (simulation)")
+    ax2.axhline(p_ref, color="k", lw=1, label="rho g h")
+    ax2.axvspan(t0, t1, color="0.9", zorder=0, label="averaging window")
+    ax2.set_xlabel("t [s]")
+    ax2.set_ylabel("pressure [Pa]")
+    ax2.set_title("Hydrostatic: bottom pressure (x = 0.5 m)")
+    lo, hi = np.nanpercentile(pr["p_bottom"], [1, 99])
+    ax2.set_ylim(min(lo, p_ref) - 0.1 * p_ref, max(hi, p_ref) + 0.1 * p_ref)
+    ax2.legend(fontsize=8)
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    fn = os.path.join(figdir, "hydrostatic.png")
+    fig.savefig(fn, dpi=120)
+    plt.close(fig)
+    lines += [f"![hydrostatic](figures/{os.path.basename(fn)})", ""]
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------
+def front_errors(T, Z, ref_T, ref_Z):
+    """Relative error of the simulated Z(T) at reference points 0 < T <= T_MAX inside the run."""
+    sel = (ref_T > 0) & (ref_T <= DAMBREAK_T_MAX + 1e-12)
+    rT, rZ = ref_T[sel], ref_Z[sel]
+    ok = np.isfinite(Z)
+    T, Z = T[ok], Z[ok]
+    cover = (rT >= T.min()) & (rT <= T.max()) if T.size else np.zeros_like(rT, bool)
+    zs = np.interp(rT[cover], T, Z) if cover.any() else np.zeros(0)
+    rel = np.abs(zs - rZ[cover]) / rZ[cover]
+    return rel, int(cover.sum()), int(sel.sum())
+
+
+def read_reference(path):
+    src, T, Z = [], [], []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line or line.startswith("#") or line.startswith("source,"):
+                continue
+            a, b, c = line.split(",")
+            src.append(a)
+            T.append(float(b))
+            Z.append(float(c))
+    src = np.array(src)
+    return {s: (np.array(T)[src == s], np.array(Z)[src == s]) for s in dict.fromkeys(src)}
+
+
+REF_LABELS = {"martin_moyce": "Martin & Moyce (1952), experiment",
+              "koshizuka_oka": "Koshizuka & Oka (1996), MPS"}
+
+
+def validate_dambreak(r, figdir):
+    cfg = SETTINGS[r.mode]["dambreak"]
+    end = r.args.end_time if r.args.end_time else cfg["end"]
+    refs = read_reference(os.path.join(ROOT, "examples", "data", "dambreak_front.csv"))
+    lines = ["## Dam break: surge front", "",
+             f"Collapsing water column L = {DAMBREAK_L} m wide, 2L high (examples/dambreak.yaml). "
+             "T = t sqrt(2 g / L), Z = x_front / L; the simulated Z(T) is interpolated linearly "
+             f"at each reference T with 0 < T <= {DAMBREAK_T_MAX:g}. Reference data: "
+             "examples/data/dambreak_front.csv.", ""]
+    spacings = list(cfg["spacings"])
+    for sp in cfg["optional"]:
+        if r.args.end_time:
+            continue
+        est = r.check_estimate(os.path.join(ROOT, "examples/dambreak.yaml"), end, {"spacing": sp})
+        if est is not None and est <= FINE_RUN_BUDGET_S:
+            spacings.append(sp)
+            lines.append(f"Spacing {sp} m included: `hywave check` estimates {fmt_s(est)} "
+                         f"(limit {fmt_s(FINE_RUN_BUDGET_S)}).")
+        else:
+            lines.append(f"Spacing {sp} m **left out**: `hywave check` estimates {fmt_s(est)}, "
+                         f"over the {fmt_s(FINE_RUN_BUDGET_S)} limit.")
+        lines.append("")
+    runs = []
+    for sp in spacings:
+        name = "dambreak" if sp == 0.00365 else f"dambreak_dx{sp:g}"
+        sets = {} if sp == 0.00365 else {"spacing": sp}
+        outdir, s, cmd = r.run(name, "examples/dambreak.yaml", end, sets)
+        lines += run_info_lines(f"spacing {sp} m", outdir, s, cmd)
+        if s is None or not os.path.exists(os.path.join(outdir, "probes.csv")):
+            continue
+        g = float(hywave_io.read_case_value(outdir, "gravity", 9.81))
+        pr = hywave_io.read_probes(outdir)
+        T = pr["t"] * np.sqrt(2 * g / DAMBREAK_L)
+        Z = pr["front"] / DAMBREAK_L
+        runs.append((sp, outdir, s, T, Z))
+
+    if not runs:
+        return lines + ["No front data: metrics not computed.", ""]
+
+    lines += ["| spacing [m] | reference | points compared | max rel. error | mean rel. error | "
+              f"max < {100 * DAMBREAK_REL_TOL:g} % | mean < {100 * DAMBREAK_REL_TOL:g} % |",
+              "|---:|---|---:|---:|---:|---|---|"]
+    primary = cfg["primary"]
+    for sp, outdir, s, T, Z in runs:
+        for key, (rT, rZ) in refs.items():
+            rel, n, ntot = front_errors(T, Z, rT, rZ)
+            if n == 0:
+                lines.append(f"| {sp:g} | {REF_LABELS.get(key, key)} | 0 of {ntot} | - | - | - | - |")
+                continue
+            mx, mn = float(rel.max()), float(rel.mean())
+            tag = "" if sp == primary else " (study)"
+            lines.append(f"| {sp:g}{tag} | {REF_LABELS.get(key, key)} | {n} of {ntot} | "
+                         f"{100 * mx:.2f} % | {100 * mn:.2f} % | **{pf(mx < DAMBREAK_REL_TOL)}** | "
+                         f"**{pf(mn < DAMBREAK_REL_TOL)}** |")
+    lines += ["", f"The targets apply to the primary resolution (spacing {primary:g} m); the "
+              "other rows are the resolution study. A reference point beyond the simulated time "
+              "is not compared (\"points compared\").", ""]
+
+    # Z(T) figure.
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for i, (sp, outdir, s, T, Z) in enumerate(runs):
+        ax.plot(T, Z, "-", color=f"C{i}", lw=1.5, label=f"hywave, spacing {sp:g} m "
+                f"(L/{DAMBREAK_L / sp:.0f})")
+    marks = {"martin_moyce": ("ks", "none"), "koshizuka_oka": ("k^", "k")}
+    for key, (rT, rZ) in refs.items():
+        m, fc = marks.get(key, ("kx", "k"))
+        ax.plot(rT, rZ, m, mfc=fc, ms=6, label=REF_LABELS.get(key, key))
+    ax.axvline(DAMBREAK_T_MAX, color="0.6", ls=":", lw=1)
+    ax.set_xlabel("T = t sqrt(2g/L)")
+    ax.set_ylabel("Z = x_front / L")
+    ax.set_xlim(0, max(3.5, max(float(np.nanmax(T)) for _, _, _, T, _ in runs)))
+    ax.set_title("Dam break: surge front position")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fn = os.path.join(figdir, "dambreak_front.png")
+    fig.savefig(fn, dpi=120)
+    plt.close(fig)
+    lines += [f"![dam-break front](figures/{os.path.basename(fn)})", ""]
+
+    # Snapshot at t = 0.2 s (nearest frame) of the primary run, else the finest one available.
+    pick = [x for x in runs if x[0] == primary] or runs[-1:]
+    sp, outdir = pick[0][0], pick[0][1]
+    fn = os.path.join(figdir, "dambreak_snapshot.png")
+    try:
+        fr = render.render(outdir, fn, time=0.2, field="pressure",
+                           window=[-0.01, 4 * DAMBREAK_L + 0.01, -0.01, 2 * DAMBREAK_L + 0.02])
+        lines += [f"Snapshot of the pressure field, spacing {sp:g} m, frame at t = {fr.time:.3f} s "
+                  "(the frame nearest 0.2 s; dummy particles grey), drawn by scripts/render.py:", "",
+                  f"![dam-break snapshot](figures/{os.path.basename(fn)})", ""]
+    except (OSError, ValueError) as e:
+        lines += [f"Snapshot not drawn: {e}", ""]
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------
+def validate_bem(r):
+    tool = os.path.join(r.build, "tools", "bem_convergence")
+    lines = ["## BEM convergence (lower region)", "",
+             f"Output of `{os.path.relpath(tool, ROOT)}` (default arguments):", ""]
+    if not os.path.exists(tool):
+        r.failures.append(("bem", f"{tool} not found"))
+        return lines + [f"**Not run**: {os.path.relpath(tool, ROOT)} not found.", ""]
+    print(f"[validate] bem: {os.path.relpath(tool, ROOT)}", flush=True)
+    p = subprocess.run([tool], capture_output=True, text=True, env=r.env)
+    if p.returncode != 0:
+        r.failures.append(("bem", f"bem_convergence exited {p.returncode}"))
+        lines += [f"**bem_convergence exited {p.returncode}**", "", "```", p.stderr.strip(), "```", ""]
+    lines += [p.stdout.strip(), ""]
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------
+def machine_lines(r):
+    cpu = "?"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    try:
+        nproc = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
+    except OSError:
+        nproc = str(os.cpu_count())
+    try:
+        version = subprocess.run([r.hywave, "--version"], capture_output=True, text=True).stdout.strip()
+    except OSError:
+        version = "? (binary not found)"
+    try:
+        rev = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"],
+                             capture_output=True, text=True).stdout.strip()
+    except OSError:
+        rev = "?"
+    return [
+        f"- command: `{' '.join(shlex.quote(a) for a in ['scripts/validate.py'] + sys.argv[1:])}`",
+        f"- date: {datetime.datetime.now().astimezone().strftime('%Y-%m-%d %H:%M %Z')}",
+        f"- machine: {platform.node()}, nproc {nproc}, CPU {cpu}; runs with "
+        f"{r.args.threads} OpenMP thread(s)",
+        f"- hywave: {version} (git {rev})",
+        f"- mode: **{r.mode}**"
+        + (" (coarser, shorter settings)" if r.mode == "quick" else "")
+        + (f", simulated time capped at {r.args.end_time:g} s" if r.args.end_time else "")
+        + ("; development run, not a validation result" if r.mode == "quick" or r.args.end_time
+           else ""),
+    ]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default="build", help="CMake build folder (default: build)")
+    ap.add_argument("--quick", action="store_true", help="coarser, shorter settings (development)")
+    ap.add_argument("--only", choices=CASES, action="append",
+                    help="run only this case (repeatable)")
+    ap.add_argument("--rerun", action="store_true", help="run again even when results are current")
+    ap.add_argument("--end-time", type=float, help="development: cap every run's simulated time [s]")
+    ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per run (default 1)")
+    ap.add_argument("--report", default=os.path.join(ROOT, "docs", "VALIDATION.md"),
+                    help="report to write (default docs/VALIDATION.md)")
+    args = ap.parse_args(argv)
+    r = Runner(args)
+    if not os.path.exists(r.hywave):
+        print(f"validate.py: {r.hywave} not found; build first (make build)", file=sys.stderr)
+        return 2
+    report = os.path.abspath(args.report)
+    figdir = os.path.join(os.path.dirname(report), "figures")
+    os.makedirs(figdir, exist_ok=True)
+    only = args.only or CASES
+    t_start = time.time()
+
+    body = []
+    for name in CASES:
+        if name not in only:
+            continue
+        try:
+            if name == "hydrostatic":
+                body += validate_hydrostatic(r, figdir)
+            elif name == "dambreak":
+                body += validate_dambreak(r, figdir)
+            elif name == "bem":
+                body += validate_bem(r)
+        except Exception as e:  # keep the report going; a broken case is a failure
+            r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
+            body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]
+
+    head = ["<!-- Generated by scripts/validate.py; never edit by hand: rerun the script. -->", "",
+            "# hywave validation", "",
+            "Generated by `scripts/validate.py`; do not edit by hand.", ""]
+    head += machine_lines(r)
+    head += [f"- cases: {', '.join(only)}; report written in {fmt_s(time.time() - t_start)} "
+             "(including runs made this time)", ""]
+    if r.failures:
+        head += ["**Failed runs:**", ""] + [f"- {n}: {m}" for n, m in r.failures] + [""]
+    else:
+        head += ["All runs completed (PASS/FAIL of the metrics is given per case).", ""]
+    with open(report, "w") as f:
+        f.write("\n".join(head + body).rstrip() + "\n")
+    print(f"[validate] wrote {os.path.relpath(report, ROOT)} and figures in "
+          f"{os.path.relpath(figdir, ROOT)}/")
+    if r.failures:
+        for n, m in r.failures:
+            print(f"validate.py: {n}: {m}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
