@@ -318,32 +318,52 @@ def validate_dambreak(r, figdir):
              "T = t sqrt(2 g / L), Z = x_front / L; the simulated Z(T) is interpolated linearly "
              f"at each reference T with 0 < T <= {DAMBREAK_T_MAX:g}. Reference data: "
              "examples/data/dambreak_front.csv.", ""]
-    spacings = list(cfg["spacings"])
-    for sp in cfg["optional"]:
-        if r.args.end_time:
-            continue
-        est = r.check_estimate(os.path.join(ROOT, "examples/dambreak.yaml"), end, {"spacing": sp})
-        if est is not None and est <= FINE_RUN_BUDGET_S:
-            spacings.append(sp)
-            lines.append(f"Spacing {sp} m included: `hywave check` estimates {fmt_s(est)} "
-                         f"(limit {fmt_s(FINE_RUN_BUDGET_S)}).")
-        else:
-            lines.append(f"Spacing {sp} m **left out**: `hywave check` estimates {fmt_s(est)}, "
-                         f"over the {fmt_s(FINE_RUN_BUDGET_S)} limit.")
-        lines.append("")
+    case_file = os.path.join(ROOT, "examples/dambreak.yaml")
     runs = []
-    for sp in spacings:
+
+    def do_run(sp):
         name = "dambreak" if sp == 0.00365 else f"dambreak_dx{sp:g}"
         sets = {} if sp == 0.00365 else {"spacing": sp}
         outdir, s, cmd = r.run(name, "examples/dambreak.yaml", end, sets)
-        lines += run_info_lines(f"spacing {sp} m", outdir, s, cmd)
-        if s is None or not os.path.exists(os.path.join(outdir, "probes.csv")):
+        run_lines = run_info_lines(f"spacing {sp} m", outdir, s, cmd)
+        if s is not None and os.path.exists(os.path.join(outdir, "probes.csv")):
+            g = float(hywave_io.read_case_value(outdir, "gravity", 9.81))
+            pr = hywave_io.read_probes(outdir)
+            runs.append((sp, outdir, s, pr["t"] * np.sqrt(2 * g / DAMBREAK_L),
+                         pr["front"] / DAMBREAK_L))
+        return s, run_lines
+
+    info = []
+    primary_summary = None
+    for sp in cfg["spacings"]:
+        s, run_lines = do_run(sp)
+        info += run_lines
+        if sp == cfg["primary"]:
+            primary_summary = s
+    for sp in cfg["optional"]:
+        if r.args.end_time:
             continue
-        g = float(hywave_io.read_case_value(outdir, "gravity", 9.81))
-        pr = hywave_io.read_probes(outdir)
-        T = pr["t"] * np.sqrt(2 * g / DAMBREAK_L)
-        Z = pr["front"] / DAMBREAK_L
-        runs.append((sp, outdir, s, T, Z))
+        est = r.check_estimate(case_file, end, {"spacing": sp})
+        # `hywave check` times a few early steps; the step shrinks later in the run. Scale its
+        # estimate by what the primary run actually took against its own estimate.
+        ratio = None
+        if primary_summary and primary_summary.get("wall_time_s") and primary_summary.get("t_end"):
+            est_p = r.check_estimate(case_file, end, {"spacing": cfg["primary"]})
+            if est_p:
+                ratio = primary_summary["wall_time_s"] / (est_p * primary_summary["t_end"] / end)
+        scaled = est * max(1.0, ratio) if (est is not None and ratio) else est
+        note = (f"`hywave check` estimates {fmt_s(est)}"
+                + (f", scaled by {max(1.0, ratio):.2f} (actual/estimated wall time of the spacing "
+                   f"{cfg['primary']:g} m run: {ratio:.2f}, at least 1) = {fmt_s(scaled)}"
+                   if ratio else ""))
+        if scaled is not None and scaled <= FINE_RUN_BUDGET_S:
+            lines += [f"Spacing {sp} m included: {note} (limit {fmt_s(FINE_RUN_BUDGET_S)}).", ""]
+            s, run_lines = do_run(sp)
+            info += run_lines
+        else:
+            lines += [f"Spacing {sp} m **left out**: {note}, over the "
+                      f"{fmt_s(FINE_RUN_BUDGET_S)} limit.", ""]
+    lines += info
 
     if not runs:
         return lines + ["No front data: metrics not computed.", ""]
