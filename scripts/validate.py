@@ -143,9 +143,9 @@ class Runner:
         s = None
         if os.path.exists(summary_path) and os.path.getmtime(summary_path) >= t0 - 1:
             s = hywave_io.read_summary(outdir)
-            if p.returncode == 0:
-                with open(stamp, "w") as f:
-                    json.dump(rel_cmd, f)
+            # A failed run is reused too: the same binary and case give the same failure.
+            with open(stamp, "w") as f:
+                json.dump(rel_cmd, f)
         if s is None:
             self.failures.append((name, f"hywave exited {p.returncode} without a summary.json "
                                         f"(see {os.path.relpath(outdir, ROOT)}/hywave.log)"))
