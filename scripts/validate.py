@@ -235,6 +235,15 @@ def validate_hydrostatic(r, figdir):
                 + (f" ({n_nan} missing samples)" if n_nan else ""),
                 f"< {HYDRO_FLAT_TOL_SPACINGS:g} spacing",
                 bool(np.isfinite(eta_max) and eta_max < HYDRO_FLAT_TOL_SPACINGS * spacing)))
+    # Spatial flatness: how far the surface departs from its own mean level at the same time.
+    if edefs:
+        E = np.vstack([pr[d["name"]] for d in edefs])
+        dev = np.abs(E - np.nanmean(E, axis=0))
+        flat = float(np.nanmax(dev)) if np.isfinite(dev).any() else float("nan")
+        res.append(("max over t of abs(eta - mean eta over the probes) (spatial flatness)",
+                    f"{1e3 * flat:.2f} mm = {flat / spacing:.3f} spacing",
+                    f"< {HYDRO_FLAT_TOL_SPACINGS:g} spacing",
+                    bool(np.isfinite(flat) and flat < HYDRO_FLAT_TOL_SPACINGS * spacing)))
     lost = s.get("lost_particles")
     res.append(("lost particles", f"{lost}", "= 0", lost == 0))
 

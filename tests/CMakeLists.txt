@@ -12,7 +12,7 @@ function(hywave_test_tier tier timeout)
   target_compile_definitions(hywave_${tier}_tests PRIVATE
     HYWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HYWAVE_CLI="$<TARGET_FILE:hywave>")
   gtest_discover_tests(hywave_${tier}_tests
-    PROPERTIES LABELS ${tier} TIMEOUT ${timeout}
+    PROPERTIES LABELS ${tier} TIMEOUT ${timeout} ENVIRONMENT OMP_NUM_THREADS=1
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

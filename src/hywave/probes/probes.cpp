@@ -25,7 +25,7 @@ double pressure_at(const ParticleSet& s, const mps::ReferenceValues& ref, Vec2 p
 double elevation_at(const ParticleSet& s, double l0, double x) {
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == Kind::Fluid && std::abs(s.position[i].x - x) <= 0.5 * l0)
+    if (s.kind[i] == Kind::Fluid && std::abs(s.position[i].x - x) <= l0)
       top = std::max(top, s.position[i].z);
   return std::isfinite(top) ? top + 0.5 * l0 : std::numeric_limits<double>::quiet_NaN();
 }

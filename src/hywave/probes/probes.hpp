@@ -15,8 +15,9 @@ namespace hywave::probes {
 double pressure_at(const ParticleSet& s, const mps::ReferenceValues& ref, Vec2 p);
 
 /// Free-surface elevation at x relative to z = 0: the top of the highest fluid particle within
-/// half a spacing either side of x (its centre plus l0/2, since each particle stands for a
-/// square of side l0) [m]; NaN when no fluid particle is there.
+/// one spacing either side of x (its centre plus l0/2, since each particle stands for a square of
+/// side l0). The window is two spacings wide so that it always holds a particle of the top row,
+/// however that row has shifted sideways [m]; NaN when no fluid particle is there.
 double elevation_at(const ParticleSet& s, double l0, double x);
 
 /// Surge front: the largest x reached by the fluid (particle centre plus l0/2) [m].

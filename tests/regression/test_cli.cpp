@@ -1,0 +1,159 @@
+// The command-line program end to end: exit codes, messages, and what it writes (or does not).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "hywave/io/case_loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hywave_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string write_case(const fs::path& dir, const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+const char* kSmallCase =
+    "name: small\n"
+    "spacing: 0.02\n"
+    "time: {end: 0.05, output_interval: 0.02, probe_interval: 0.01}\n"
+    "geometry:\n"
+    "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n"
+    "  walls: [{points: [[0.0, 0.4], [0.0, 0.0], [0.6, 0.0], [0.6, 0.4]]}]\n"
+    "probes:\n"
+    "  - {name: front, kind: front}\n"
+    "  - {name: p0, kind: pressure, x: 0.1, z: 0.0}\n";
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  auto r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("hywave " HYWAVE_VERSION), std::string::npos) << r.output;
+  r = run("run --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("--end-time"), std::string::npos);
+  r = run("frobnicate");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Cli, MissingFileFailsWithExitTwoAndWritesNothing) {
+  const fs::path out = temp_dir("missing");
+  const auto r = run("run /nonexistent/case.yaml -o " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/case.yaml: cannot open file"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, UnknownKeyNamesFileLineAndKey) {
+  const fs::path dir = temp_dir("typo");
+  std::string text = kSmallCase;
+  text.replace(text.find("probe_interval"), 14, "probe_intervall");
+  const std::string file = write_case(dir, "typo.yaml", text);
+  const auto r = run("run " + file + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(file + ":3: time.probe_intervall: unknown key; did you mean "
+                                 "'probe_interval'?"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, BadOverrideIsRejected) {
+  const fs::path dir = temp_dir("set");
+  const std::string file = write_case(dir, "c.yaml", kSmallCase);
+  const auto r = run("check " + file + " --set time.cfl=-1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("time.cfl"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CheckPrintsTheResolvedCaseAndCounts) {
+  const fs::path dir = temp_dir("check");
+  const std::string file = write_case(dir, "c.yaml", kSmallCase);
+  const auto r = run("check " + file);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("# particles: 100 fluid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("re_laplacian"), std::string::npos);
+  EXPECT_NE(r.output.find("# estimated wall time"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, RunWritesEveryOutput) {
+  const fs::path dir = temp_dir("run");
+  const std::string file = write_case(dir, "c.yaml", kSmallCase);
+  const fs::path out = dir / "out";
+  const auto r = run("run " + file + " -o " + out.string() + " --set time.end=0.04");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("output in " + out.string()), std::string::npos);
+  for (const char* f : {"case.yaml", "probes.csv", "probes.json", "particles.pvd", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(read(out / "probes.csv").substr(0, 11), "t,front,p0\n");
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"ppe_solve\""), std::string::npos);
+  // The resolved case loads again and carries the override.
+  const hywave::Case c = hywave::load_case((out / "case.yaml").string());
+  EXPECT_DOUBLE_EQ(c.time.end, 0.04);
+  // Frames at t = 0, 0.02, 0.04.
+  std::size_t frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) frames += e.path().extension() == ".vtu";
+  EXPECT_EQ(frames, 3u);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, UnstableRunFailsWithExitThreeAndASummary) {
+  const fs::path dir = temp_dir("unstable");
+  const std::string file = write_case(
+      dir, "falling.yaml",
+      "spacing: 0.02\n"
+      "time: {end: 2.0}\n"
+      "geometry:\n"
+      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n");
+  const fs::path out = dir / "out";
+  const auto r = run("run " + file + " -o " + out.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("run failed"), std::string::npos);
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("outside the domain"), std::string::npos);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,86 @@
+// Initial particle arrangement: counts, spacing, wall layers and the solid side.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hywave/errors.hpp"
+#include "hywave/geometry/lattice.hpp"
+#include "hywave/io/case_loader.hpp"
+
+using namespace hywave;
+
+namespace {
+Case tank_case(double l0, const std::string& extra_wall = "") {
+  return load_case_from_string(
+      "spacing: " + std::to_string(l0) +
+          "\n"
+          "time: {end: 0.1}\n"
+          "geometry:\n"
+          "  fluid:\n"
+          "    - rectangle: {x: [0.0, 1.0], z: [0.0, 2.0]}\n"
+          "  walls:\n"
+          "    - points: [[0, 3], [0, 0], [4, 0], [4, 3]]\n" +
+          extra_wall,
+      "test.yaml");
+}
+}  // namespace
+
+TEST(Lattice, DamBreakColumnHasTheExpectedCounts) {
+  const Case c = tank_case(0.01);
+  const ParticleSet s = geometry::generate_particles(c);
+  EXPECT_EQ(s.count(Kind::Fluid), 100u * 200u);
+  // Wall layer: the polyline's length in spacings plus the two outer corners of the U.
+  const int layers = geometry::default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
+  EXPECT_EQ(layers, 5);  // 3.1 + 1 rounded up
+  EXPECT_EQ(s.count(Kind::Wall), 300u + 400u + 300u + 2u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec2 r = s.position[i];
+    if (s.kind[i] == Kind::Fluid) {
+      EXPECT_TRUE(r.x > 0 && r.x < 1 && r.z > 0 && r.z < 2);
+    } else {
+      // Solid particles lie outside the tank's interior and within `layers` spacings of it.
+      EXPECT_TRUE(r.x < 0 || r.x > 4 || r.z < 0) << r.x << " " << r.z;
+      EXPECT_TRUE(r.x > -layers * 0.01 && r.x < 4 + layers * 0.01 && r.z > -layers * 0.01);
+    }
+  }
+}
+
+TEST(Lattice, FluidSitsHalfASpacingFromTheWall) {
+  const ParticleSet s = geometry::generate_particles(tank_case(0.02));
+  double min_x = 1e9, min_z = 1e9;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Fluid) {
+      min_x = std::min(min_x, s.position[i].x);
+      min_z = std::min(min_z, s.position[i].z);
+    }
+  EXPECT_NEAR(min_x, 0.01, 1e-12);
+  EXPECT_NEAR(min_z, 0.01, 1e-12);
+}
+
+TEST(Lattice, ExplicitSolidSideMatchesAutomatic) {
+  Case c = tank_case(0.02);
+  const std::size_t n_auto = geometry::generate_particles(c).size();
+  c.walls[0].solid_side = "right";  // walking down, along the floor, then up: solid on the right
+  EXPECT_EQ(geometry::generate_particles(c).size(), n_auto);
+  c.walls[0].solid_side = "left";  // solid inside the tank: it swallows the fluid
+  const ParticleSet wrong = geometry::generate_particles(c);
+  EXPECT_LT(wrong.count(Kind::Fluid), 50u * 100u);
+}
+
+TEST(Lattice, TinyBlockIsRejectedWithItsLine) {
+  const std::string text =
+      "spacing: 0.1\n"
+      "time: {end: 0.1}\n"
+      "geometry:\n"
+      "  fluid:\n"
+      "    - rectangle: {x: [0.0, 1.0], z: [0.0, 1.0]}\n"
+      "    - rectangle: {x: [2.0, 2.01], z: [0.0, 0.01]}\n";
+  const Case c = load_case_from_string(text, "tiny.yaml");
+  try {
+    geometry::generate_particles(c);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "tiny.yaml");
+    EXPECT_EQ(e.line(), 6);
+  }
+}

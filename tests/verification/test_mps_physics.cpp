@@ -1,0 +1,146 @@
+// Reduced versions of the MPS validation cases (the full ones run in scripts/validate.py):
+// a still tank keeps hydrostatic pressure and a flat surface; a collapsing column spreads at a
+// physical speed, conserves volume and does not gain energy; runs are reproducible; a run whose
+// particles escape fails with a message that says where.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hywave/errors.hpp"
+#include "hywave/io/case_loader.hpp"
+#include "hywave/probes/probes.hpp"
+#include "hywave/stepper/mps_simulation.hpp"
+
+using namespace hywave;
+
+namespace {
+
+Case still_tank() {
+  // 0.4 m x 0.2 m of water, calm surface at z = 0, l0 = 0.01 m.
+  return load_case_from_string(
+      "spacing: 0.01\n"
+      "time: {end: 1.0, dt_max: 1.0e-3}\n"
+      "geometry:\n"
+      "  fluid: [{rectangle: {x: [0.0, 0.4], z: [-0.2, 0.0]}}]\n"
+      "  walls: [{points: [[0.0, 0.1], [0.0, -0.2], [0.4, -0.2], [0.4, 0.1]]}]\n",
+      "still_tank.yaml");
+}
+
+Case column(double l0) {
+  // Koshizuka & Oka 1996: column L wide, 2L high, tank 4L wide; L = 0.146 m.
+  return load_case_from_string(
+      "spacing: " + std::to_string(l0) +
+          "\n"
+          "time: {end: 0.2, dt_max: 5.0e-4}\n"
+          "geometry:\n"
+          "  fluid: [{rectangle: {x: [0.0, 0.146], z: [0.0, 0.292]}}]\n"
+          "  walls: [{points: [[0.0, 0.438], [0.0, 0.0], [0.584, 0.0], [0.584, 0.438]]}]\n",
+      "column.yaml");
+}
+
+double mechanical_energy(const ParticleSet& s, double g) {
+  double e = 0.0;  // per unit particle mass
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Fluid) e += 0.5 * norm2(s.velocity[i]) + g * s.position[i].z;
+  return e;
+}
+
+}  // namespace
+
+TEST(StillTank, HydrostaticPressureAndFlatSurface) {
+  const Case c = still_tank();
+  MpsSimulation sim(c);
+  const double rho_g = c.fluid.density * c.gravity;
+  double p_sum = 0.0, p_mid_sum = 0.0;
+  int samples = 0;
+  double worst_spread = 0.0;
+  while (sim.time() < c.time.end) {
+    sim.advance(sim.next_dt());
+    if (sim.time() < 0.5) continue;
+    p_sum += probes::pressure_at(sim.particles(), sim.reference(), {0.2, -0.2});
+    p_mid_sum += probes::pressure_at(sim.particles(), sim.reference(), {0.2, -0.1});
+    ++samples;
+    double lo = 1e9, hi = -1e9;
+    for (double x : {0.055, 0.105, 0.205, 0.305, 0.345}) {
+      const double eta = probes::elevation_at(sim.particles(), c.spacing, x);
+      ASSERT_TRUE(std::isfinite(eta));
+      lo = std::min(lo, eta);
+      hi = std::max(hi, eta);
+    }
+    worst_spread = std::max(worst_spread, hi - lo);
+  }
+  EXPECT_EQ(sim.lost_particles(), 0u);
+  // Mean bottom pressure and mid-depth pressure within 2% of rho g depth.
+  EXPECT_NEAR(p_sum / samples / (rho_g * 0.2), 1.0, 0.02);
+  EXPECT_NEAR(p_mid_sum / samples / (rho_g * 0.1), 1.0, 0.03);
+  // The surface stays level to within particle noise: no two gauges differ by 1.5 spacings
+  // (the full case in scripts/validate.py reports the exact figure against its 0.5 l0 goal).
+  EXPECT_LT(worst_spread, 1.5 * c.spacing);
+  // And the water stays nearly still: noise far below the free-fall speed sqrt(2 g h) = 2 m/s.
+  double u_max = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    u_max = std::max(u_max, norm(sim.particles().velocity[i]));
+  EXPECT_LT(u_max, 0.25);
+}
+
+TEST(CollapsingColumn, FrontSpeedVolumeAndEnergy) {
+  const Case c = column(0.146 / 20);
+  MpsSimulation sim(c);
+  const double L = 0.146, g = c.gravity;
+  const double e0 = mechanical_energy(sim.particles(), g);
+  const double t_target = 2.0 / std::sqrt(2.0 * g / L);  // T = t sqrt(2g/L) = 2
+  while (sim.time() < t_target) sim.advance(sim.next_dt());
+  const double Z = probes::front(sim.particles(), c.spacing) / L;
+  // Between the Martin & Moyce experiment (Z = 2.33 near T = 2) and the inviscid shallow-water
+  // (Ritter) bound Z = 1 + 2T = 5; our converged runs give about 2.6.
+  EXPECT_GT(Z, 2.2);
+  EXPECT_LT(Z, 3.1);
+  EXPECT_EQ(sim.lost_particles(), 0u);
+  // Incompressibility: fluid particles with a full neighbourhood keep n close to n0.
+  double n_sum = 0.0;
+  int n_count = 0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().kind[i] == Kind::Fluid && !sim.particles().surface[i]) {
+      n_sum += sim.particles().number_density[i];
+      ++n_count;
+    }
+  ASSERT_GT(n_count, 100);
+  EXPECT_NEAR(n_sum / n_count / sim.reference().n0, 1.0, 0.03);
+  // Gravity's work goes into motion and is partly dissipated, never created.
+  EXPECT_LT(mechanical_energy(sim.particles(), g), e0 * (1.0 + 1e-3) + 1e-12);
+  EXPECT_LT(mechanical_energy(sim.particles(), g), e0 - 0.01 * std::abs(e0));  // column fell
+}
+
+TEST(Determinism, SameInputSameBits) {
+  const Case c = column(0.146 / 12);
+  MpsSimulation a(c), b(c);
+  for (int k = 0; k < 60; ++k) {
+    a.advance(a.next_dt());
+    b.advance(b.next_dt());
+  }
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    ASSERT_EQ(a.particles().position[i], b.particles().position[i]);
+    ASSERT_EQ(a.particles().pressure[i], b.particles().pressure[i]);
+  }
+}
+
+TEST(Instability, EscapingParticlesFailTheRunWithWhereAndWhen) {
+  // Water with no walls at all falls out of its domain.
+  Case c = load_case_from_string(
+      "spacing: 0.02\n"
+      "time: {end: 2.0}\n"
+      "geometry:\n"
+      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n",
+      "falling.yaml");
+  MpsSimulation sim(c);
+  try {
+    while (sim.time() < c.time.end) sim.advance(sim.next_dt());
+    FAIL() << "expected SimulationError";
+  } catch (const SimulationError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("fluid particles lost"), std::string::npos) << m;
+    EXPECT_NE(m.find("outside the domain"), std::string::npos) << m;
+    EXPECT_NE(m.find("t = "), std::string::npos) << m;
+  }
+}
