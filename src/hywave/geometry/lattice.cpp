@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "hywave/errors.hpp"
@@ -45,6 +46,53 @@ void bounding_box(std::span<const Vec2> pts, Vec2& lo, Vec2& hi) {
 
 }  // namespace
 
+std::vector<FluidBlock> fluid_blocks(const Case& c) {
+  if (!c.channel.enabled) return c.fluid_blocks;
+  const double lx = c.channel.length;
+  const double bottom = c.hybrid ? -c.interface.depth : -c.channel.depth;
+  FluidBlock b;
+  b.polygon = {{0.0, bottom}, {lx, bottom}, {lx, 0.0}, {0.0, 0.0}};
+  return {b};
+}
+
+std::vector<SolidOutline> solid_outlines(const Case& c) {
+  std::vector<SolidOutline> out;
+  for (const WallSpec& w : c.walls) out.push_back({w, kFixed});
+  if (c.channel.enabled) {
+    const double lx = c.channel.length, top = c.channel.wall_height;
+    const int layers = default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
+    const double band = layers * c.spacing;
+    WallSpec w;
+    if (c.hybrid) {
+      // End walls reach below the interface row and its dummies; the interface row is a wall
+      // of its own group with its solid side below z = -d.
+      const double low = -c.interface.depth - band;
+      w.solid_side = "right";  // walking down the left wall, the solid (x < 0) is on the right
+      w.points = {{0.0, top}, {0.0, low}};
+      out.push_back({w, kFixed});
+      w.solid_side = "left";
+      w.points = {{lx, top}, {lx, low}};
+      out.push_back({w, kFixed});
+      w.solid_side = "right";  // walking in +x, below is on the right
+      w.points = {{0.0, -c.interface.depth}, {lx, -c.interface.depth}};
+      out.push_back({w, kInterfaceGroup});
+    } else {
+      w.solid_side = "right";
+      w.points = {{0.0, top}, {0.0, -c.channel.depth}, {lx, -c.channel.depth}, {lx, top}};
+      out.push_back({w, kFixed});
+    }
+  }
+  if (c.wavemaker.enabled) {
+    const WaveMakerSpec& m = c.wavemaker;
+    WallSpec w;
+    w.closed = true;
+    w.solid_side = "right";  // clockwise triangle: the wedge's inside is on the right
+    w.points = {{0.0, m.top}, {m.width, m.top}, {0.0, -m.draft}};
+    out.push_back({w, kWaveMakerGroup});
+  }
+  return out;
+}
+
 ParticleSet generate_particles(const Case& c) {
   const double l0 = c.spacing;
   // A point on the block's boundary belongs to it when its centre is inside by a hair; this keeps
@@ -52,7 +100,8 @@ ParticleSet generate_particles(const Case& c) {
   std::map<LatticeIndex, Kind> points;
   std::vector<std::pair<LatticeIndex, Vec2>> fluid;  // lattice index and initial velocity
 
-  for (const FluidBlock& b : c.fluid_blocks) {
+  const std::vector<FluidBlock> blocks = fluid_blocks(c);
+  for (const FluidBlock& b : blocks) {
     Vec2 lo, hi;
     bounding_box(b.polygon, lo, hi);
     std::size_t before = fluid.size();
@@ -69,8 +118,11 @@ ParticleSet generate_particles(const Case& c) {
   }
 
   const int default_layers = default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
-  for (std::size_t w = 0; w < c.walls.size(); ++w) {
-    const WallSpec& wall = c.walls[w];
+  const std::vector<SolidOutline> outlines = solid_outlines(c);
+  std::map<LatticeIndex, std::int32_t> group_of;
+  for (std::size_t w = 0; w < outlines.size(); ++w) {
+    const WallSpec& wall = outlines[w].wall;
+    const std::int32_t group = outlines[w].group;
     const int layers = wall.layers > 0 ? wall.layers : default_layers;
     const double band = layers * l0;
 
@@ -102,15 +154,28 @@ ParticleSet generate_particles(const Case& c) {
       if (d.distance <= 1e-9 * l0 || d.distance >= band - 1e-9 * l0) return;
       const Kind kind = d.distance < l0 ? Kind::Wall : Kind::Dummy;
       auto it = points.find(k);
-      if (it == points.end() || it->second == Kind::Fluid || (kind == Kind::Wall && it->second == Kind::Dummy))
+      if (it == points.end() || it->second == Kind::Fluid ||
+          (kind == Kind::Wall && it->second == Kind::Dummy)) {
         points[k] = kind;
+        group_of[k] = group;
+      }
     });
+    if (wall.closed) {
+      // A closed outline is a body: no fluid inside it, beyond its particle layers either.
+      for (auto it = points.begin(); it != points.end();) {
+        const bool inside = it->second == Kind::Fluid &&
+                            contains(wall.points, lattice_point(it->first, l0)) ==
+                                (signed_area(wall.points) > 0 ? solid_side > 0 : solid_side < 0);
+        it = inside ? points.erase(it) : std::next(it);
+      }
+    }
   }
 
   ParticleSet s;
   std::map<LatticeIndex, Vec2> fluid_velocity(fluid.begin(), fluid.end());
   for (const auto& [k, kind] : points) {
-    s.push_back(kind, lattice_point(k, l0));
+    const auto g = group_of.find(k);
+    s.push_back(kind, lattice_point(k, l0), g == group_of.end() ? kFixed : g->second);
     if (kind == Kind::Fluid) s.velocity.back() = fluid_velocity[k];
   }
   if (s.count(Kind::Fluid) == 0)

@@ -7,14 +7,35 @@
 // are not solid. Because the wall row then lies l0/2 behind the polyline and the first fluid row
 // l0/2 in front of it, the polyline is where the fluid sees its wall.
 #pragma once
+#include <cstdint>
+#include <vector>
+
 #include "hywave/io/case.hpp"
 #include "hywave/particles/particle_set.hpp"
 
 namespace hywave::geometry {
 
+/// Solid groups: wall and dummy particles of a group move together. Fixed walls are kFixed.
+constexpr std::int32_t kFixed = -1;
+constexpr std::int32_t kInterfaceGroup = 0;  ///< the MPS/BEM interface row and its dummies
+constexpr std::int32_t kWaveMakerGroup = 1;  ///< the wave maker's wedge
+
 /// Layers needed behind a wall so that wall particles and the fluid next to them see a full
 /// neighbourhood for both influence radii (given in units of l0).
 int default_wall_layers(double re_number_density, double re_laplacian);
+
+/// The walls a case describes: its geometry.walls, plus for a channel the end walls and bottom
+/// (or, in a hybrid run, the interface row at z = -d), plus the wave maker's wedge; each with the
+/// group its particles belong to.
+struct SolidOutline {
+  WallSpec wall;
+  std::int32_t group = kFixed;
+};
+std::vector<SolidOutline> solid_outlines(const Case& c);
+
+/// The fluid blocks of a case: geometry.fluid, or the channel's water above the bottom (or above
+/// the interface in a hybrid run).
+std::vector<FluidBlock> fluid_blocks(const Case& c);
 
 /// Build the particles of a case. Throws InputError (naming the case file and the block's line)
 /// when a fluid block holds no particle or a wall's solid side cannot be decided.

@@ -72,6 +72,44 @@ struct ProbeSpec {
   double z = 0.0;     ///< [m] (pressure probes only)
 };
 
+/// A 2D wave channel: vertical end walls at x = 0 and x = length, flat bottom at z = -depth,
+/// calm water level z = 0 (seed paper, Fig. 4). Replaces geometry.fluid and geometry.walls.
+struct ChannelSpec {
+  bool enabled = false;
+  double length = 0.0;       ///< Lx [m]
+  double depth = 0.0;        ///< h: bottom at z = -h [m]
+  double wall_height = 0.2;  ///< end walls rise to this z above the calm level [m]
+};
+
+/// The MPS/BEM interface of a hybrid run (seed paper, Fig. 3 and eq. 4).
+struct InterfaceSpec {
+  double depth = 0.15;  ///< d: the interface lies at z = -d [m]
+  /// Filter applied to the Bernoulli rate -P/rho - g z after interpolation to the BEM nodes:
+  /// "binomial" (discrete Gaussian, removes the node-to-node wave), "running_average" (the
+  /// paper's), "savitzky_golay" (quadratic) or "none".
+  std::string smoothing = "binomial";
+  int smoothing_width = 5;  ///< nodes in the filter window (odd) [-]
+};
+
+/// Triangular plunger wave maker at the left end, oscillating vertically (seed paper, Fig. 4):
+/// z(t) = amplitude r(t) sin(2 pi t / period), r rising smoothly from 0 to 1 over ramp_periods.
+struct WaveMakerSpec {
+  bool enabled = false;
+  std::string type = "plunger";
+  double period = 1.0;        ///< T [s]
+  double amplitude = 0.025;   ///< A [m]
+  double ramp_periods = 2.0;  ///< length of the cosine ramp r(t) [periods]
+  double draft = 0.1;         ///< depth of the wedge's apex below the calm level at rest [m]
+  double width = 0.2;         ///< horizontal width of the wedge at its top face [m]
+  double top = 0.1;           ///< z of the wedge's top face at rest [m]
+};
+
+/// A row of elevation probes every `step` from `from` to `to`, named eta_<x in mm>.
+struct GaugeArraySpec {
+  bool enabled = false;
+  double from = 0.0, to = 0.0, step = 0.1;  ///< [m]
+};
+
 struct LimitParameters {
   double max_lost_fraction = 0.01;  ///< share of fluid particles that may leave before failing [-]
   /// Domain outside which a particle counts as lost [m]; empty (x_min >= x_max) selects the
@@ -91,7 +129,12 @@ struct Case {
   TimeParameters time;
   std::vector<FluidBlock> fluid_blocks;
   std::vector<WallSpec> walls;
+  ChannelSpec channel;
+  bool hybrid = false;  ///< MPS above z = -interface.depth, BEM below (needs a channel)
+  InterfaceSpec interface;
+  WaveMakerSpec wavemaker;
   std::vector<ProbeSpec> probes;
+  GaugeArraySpec gauges;
   LimitParameters limits;
   int threads = 0;          ///< OpenMP threads; 0: the machine's default
 };

@@ -229,6 +229,53 @@ ProbeSpec read_probe(MapReader& r) {
   return p;
 }
 
+const std::vector<std::string> kSmoothings{"binomial", "savitzky_golay", "running_average", "none"};
+const std::vector<std::string> kWaveMakerTypes{"plunger"};
+
+void read_channel(MapReader& r, ChannelSpec& ch) {
+  ch.enabled = true;
+  ch.length = r.required_number("length", greater_than(0.0));
+  ch.depth = r.required_number("depth", greater_than(0.0));
+  ch.wall_height = r.number("wall_height", ch.wall_height, greater_than(0.0));
+  r.finish();
+}
+
+void read_interface(MapReader& r, InterfaceSpec& in) {
+  in.depth = r.number("depth", in.depth, greater_than(0.0));
+  in.smoothing = r.choice("smoothing", in.smoothing, kSmoothings);
+  in.smoothing_width = r.integer("smoothing_width", in.smoothing_width, 1);
+  r.finish();
+  if (!r.dry_run() && in.smoothing_width % 2 == 0)
+    r.fail("smoothing_width", fmt::format("must be odd (got {})", in.smoothing_width));
+  if (!r.dry_run() && in.smoothing == "savitzky_golay" && in.smoothing_width < 5 &&
+      in.smoothing_width != 1)
+    r.fail("smoothing_width", "a quadratic Savitzky-Golay window needs at least 5 nodes (or 1)");
+}
+
+void read_wavemaker(MapReader& r, WaveMakerSpec& w) {
+  w.enabled = true;
+  w.type = r.choice("type", w.type, kWaveMakerTypes);
+  w.period = r.required_number("period", greater_than(0.0));
+  w.amplitude = r.required_number("amplitude", at_least(0.0));
+  w.ramp_periods = r.number("ramp_periods", w.ramp_periods, at_least(0.0));
+  w.draft = r.number("draft", w.draft, greater_than(0.0));
+  w.width = r.number("width", w.width, greater_than(0.0));
+  w.top = r.number("top", w.top, greater_than(0.0));
+  r.finish();
+}
+
+void read_gauges(MapReader& r, GaugeArraySpec& g) {
+  g.enabled = true;
+  g.from = r.required_number("from", {});
+  g.to = r.required_number("to", {});
+  g.step = r.number("step", g.step, greater_than(0.0));
+  r.finish();
+  if (!r.dry_run() && g.to < g.from)
+    r.fail("to", fmt::format("must not be less than from ({})", format_number(g.from)));
+  if (!r.dry_run() && (g.to - g.from) / g.step > 100000)
+    r.fail("step", "too many gauges (more than 100000)");
+}
+
 void read_limits(MapReader& r, LimitParameters& l) {
   l.max_lost_fraction =
       r.number("max_lost_fraction", l.max_lost_fraction, between(0.0, true, 1.0, true));
@@ -256,10 +303,36 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
   read_time(*time, c.time);
   std::optional<MapReader> geometry = root.map("geometry");
   if (!geometry && !root.dry_run()) root.fail_missing("geometry");
-  geometry->list("fluid", true,
+  if (auto r = geometry->map("channel")) read_channel(*r, c.channel);
+  geometry->list("fluid", !c.channel.enabled && !geometry->dry_run(),
                  [&](MapReader& r, int) { c.fluid_blocks.push_back(read_fluid_block(r)); });
   geometry->list("walls", false, [&](MapReader& r, int) { c.walls.push_back(read_wall(r)); });
+  if (!geometry->dry_run() && c.channel.enabled && !c.fluid_blocks.empty())
+    geometry->fail("fluid", "a channel fills itself with water; remove geometry.fluid");
   geometry->finish();
+  c.hybrid = root.boolean("hybrid", c.hybrid);
+  if (auto r = root.map("interface")) read_interface(*r, c.interface);
+  if (!root.dry_run() && c.hybrid) {
+    if (!c.channel.enabled) root.fail("hybrid", "a hybrid run needs geometry.channel");
+    if (c.interface.depth >= c.channel.depth - 2.0 * c.spacing)
+      root.fail("hybrid", fmt::format("interface.depth ({} m) must lie at least two spacings "
+                                      "above the bottom (geometry.channel.depth = {} m)",
+                                      format_number(c.interface.depth),
+                                      format_number(c.channel.depth)));
+  }
+  if (auto r = root.map("wavemaker")) read_wavemaker(*r, c.wavemaker);
+  if (!root.dry_run() && c.wavemaker.enabled) {
+    if (!c.channel.enabled) root.fail("wavemaker", "a wave maker needs geometry.channel");
+    const double deepest = c.wavemaker.draft + c.wavemaker.amplitude;
+    const double floor = c.hybrid ? c.interface.depth : c.channel.depth;
+    if (deepest >= floor - c.spacing)
+      root.fail("wavemaker", fmt::format("the wedge reaches z = -{} m at its lowest, too close to "
+                                         "z = -{} m", format_number(deepest),
+                                         format_number(floor)));
+    if (c.wavemaker.width >= c.channel.length / 2)
+      root.fail("wavemaker", "the wedge is wider than half the channel");
+  }
+  if (auto r = root.map("gauges")) read_gauges(*r, c.gauges);
   root.list("probes", false, [&](MapReader& r, int) {
     ProbeSpec p = read_probe(r);
     if (!r.dry_run()) {
@@ -462,6 +535,13 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::EndMap;
 
   out << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap;
+  if (c.channel.enabled) {
+    out << YAML::Key << "channel" << YAML::Value << YAML::BeginMap;
+    emit_number(out, "length", c.channel.length);
+    emit_number(out, "depth", c.channel.depth);
+    emit_number(out, "wall_height", c.channel.wall_height);
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "fluid" << YAML::Value << YAML::BeginSeq;
   for (const FluidBlock& b : c.fluid_blocks) {
     out << YAML::BeginMap;
@@ -505,6 +585,30 @@ std::string resolved_case_yaml(const Case& c) {
   }
   out << YAML::EndSeq;
 
+  out << YAML::Key << "hybrid" << YAML::Value << c.hybrid;
+  out << YAML::Key << "interface" << YAML::Value << YAML::BeginMap;
+  emit_number(out, "depth", c.interface.depth);
+  emit_name(out, "smoothing", c.interface.smoothing);
+  out << YAML::Key << "smoothing_width" << YAML::Value << c.interface.smoothing_width;
+  out << YAML::EndMap;
+  if (c.wavemaker.enabled) {
+    out << YAML::Key << "wavemaker" << YAML::Value << YAML::BeginMap;
+    emit_name(out, "type", c.wavemaker.type);
+    emit_number(out, "period", c.wavemaker.period);
+    emit_number(out, "amplitude", c.wavemaker.amplitude);
+    emit_number(out, "ramp_periods", c.wavemaker.ramp_periods);
+    emit_number(out, "draft", c.wavemaker.draft);
+    emit_number(out, "width", c.wavemaker.width);
+    emit_number(out, "top", c.wavemaker.top);
+    out << YAML::EndMap;
+  }
+  if (c.gauges.enabled) {
+    out << YAML::Key << "gauges" << YAML::Value << YAML::BeginMap;
+    emit_number(out, "from", c.gauges.from);
+    emit_number(out, "to", c.gauges.to);
+    emit_number(out, "step", c.gauges.step);
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "limits" << YAML::Value << YAML::BeginMap;
   emit_number(out, "max_lost_fraction", c.limits.max_lost_fraction);
   if (c.limits.x_min < c.limits.x_max) {

@@ -37,6 +37,21 @@ double front(const ParticleSet& s, double l0) {
   return xmax + 0.5 * l0;
 }
 
+std::vector<ProbeSpec> case_probes(const Case& c) {
+  std::vector<ProbeSpec> out = c.probes;
+  if (!c.gauges.enabled) return out;
+  const double step = c.gauges.step;
+  const long n = static_cast<long>(std::floor((c.gauges.to - c.gauges.from) / step + 1e-9));
+  for (long k = 0; k <= n; ++k) {
+    ProbeSpec p;
+    p.kind = "elevation";
+    p.x = c.gauges.from + static_cast<double>(k) * step;
+    p.name = "eta_" + std::to_string(std::lround(p.x * 1000.0));
+    out.push_back(p);
+  }
+  return out;
+}
+
 ProbeSet::ProbeSet(std::vector<ProbeSpec> specs, const mps::ReferenceValues& ref)
     : specs_(std::move(specs)), ref_(ref) {}
 

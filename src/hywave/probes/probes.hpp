@@ -23,6 +23,10 @@ double elevation_at(const ParticleSet& s, double l0, double x);
 /// Surge front: the largest x reached by the fluid (particle centre plus l0/2) [m].
 double front(const ParticleSet& s, double l0);
 
+/// The probes of a case: its `probes` list followed by the elevation gauges of its `gauges` array
+/// (named eta_<x in mm>).
+std::vector<ProbeSpec> case_probes(const Case& c);
+
 /// Evaluates every probe of a case.
 class ProbeSet {
  public:

@@ -33,6 +33,8 @@ MpsSimulation::MpsSimulation(const Case& c)
       solver_(pressure::make_pressure_solver(c.pressure.solver, c.pressure.tolerance,
                                              c.pressure.max_iterations)) {
   n_fluid_initial_ = particles_.count(Kind::Fluid);
+  if (c.hybrid) interface_ = std::make_unique<coupling::HybridInterface>(c);
+  if (c.wavemaker.enabled) plunger_ = std::make_unique<wavemakers::PlungerMotion>(c.wavemaker);
   skin_ = 0.5 * c.spacing;
   cutoff_ = std::max(ref_.re_n, ref_.re_lap) + skin_;
   domain_ = c.limits;
@@ -82,6 +84,23 @@ void MpsSimulation::refresh_neighbors() {
   rebuild_ = false;
 }
 
+void MpsSimulation::move_solids(double dt) {
+  ParticleSet& s = particles_;
+  if (interface_) {
+    interface_->advance_potential(s, dt);  // seed eq. (4) and Fig. 3: P -> Phi -> BEM
+    interface_->set_velocities(s);         // (dPhi/dx, dPhi/dz) on the interface group
+  }
+  const double w_plunger =
+      plunger_ ? (plunger_->displacement(time_ + dt) - plunger_->displacement(time_)) / dt : 0.0;
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed) continue;
+    if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
+    s.position[i] += s.velocity[i] * dt;
+  }
+}
+
 StepReport MpsSimulation::advance(double dt) {
   StepReport rep;
   rep.dt = dt;
@@ -89,6 +108,10 @@ StepReport MpsSimulation::advance(double dt) {
   const Case& c = case_;
 
   refresh_neighbors();  // cell-sorted particles, list with skin
+  {
+    ScopedTimer t(times_.solids);
+    move_solids(dt);  // interface (BEM velocity) and wave maker (prescribed) to t + dt
+  }
   {
     ScopedTimer t(times_.explicit_step);
     mps::explicit_step(s, neighbors_, ref_, c.fluid.kinematic_viscosity, c.gravity, dt,

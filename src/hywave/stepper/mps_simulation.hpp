@@ -5,19 +5,21 @@
 #include <string>
 #include <vector>
 
+#include "hywave/coupling/interface.hpp"
 #include "hywave/io/case.hpp"
 #include "hywave/mps/kernel.hpp"
 #include "hywave/neighbors/neighbor_list.hpp"
 #include "hywave/particles/particle_set.hpp"
 #include "hywave/pressure/ppe.hpp"
 #include "hywave/pressure/solver.hpp"
+#include "hywave/wavemakers/plunger.hpp"
 
 namespace hywave {
 
 /// Wall-clock seconds spent in each phase since the start of the run.
 struct PhaseTimes {
-  double neighbors = 0, explicit_step = 0, ppe_assembly = 0, ppe_solve = 0, correction = 0,
-         output = 0;
+  double neighbors = 0, solids = 0, explicit_step = 0, ppe_assembly = 0, ppe_solve = 0,
+         correction = 0, output = 0;
 };
 
 struct StepReport {
@@ -50,11 +52,14 @@ class MpsSimulation {
   long steps() const { return steps_; }
   std::size_t lost_particles() const { return lost_total_; }
   std::size_t initial_fluid_particles() const { return n_fluid_initial_; }
+  /// The MPS/BEM interface of a hybrid run; null for pure MPS.
+  const coupling::HybridInterface* hybrid_interface() const { return interface_.get(); }
   /// Fluid particles are lost when they leave this box [m].
   const LimitParameters& domain() const { return domain_; }
 
  private:
   void refresh_neighbors();
+  void move_solids(double dt);
   std::size_t remove_lost_particles();
 
   Case case_;
@@ -63,6 +68,8 @@ class MpsSimulation {
   NeighborList neighbors_;
   std::unique_ptr<pressure::PressureSolver> solver_;
   pressure::PpeSystem ppe_;
+  std::unique_ptr<coupling::HybridInterface> interface_;
+  std::unique_ptr<wavemakers::PlungerMotion> plunger_;
   PhaseTimes times_;
   LimitParameters domain_;
 

@@ -42,11 +42,18 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
       .add("total", p.size());
   io::JsonObject phases;
   phases.add("neighbors", ph.neighbors)
+      .add("solids", ph.solids)
       .add("explicit", ph.explicit_step)
       .add("ppe_assembly", ph.ppe_assembly)
       .add("ppe_solve", ph.ppe_solve)
       .add("correction", ph.correction)
       .add("output", ph.output);
+  if (const auto* in = sim.hybrid_interface()) {
+    phases.add("bem_assembly", in->assembly_seconds())
+        .add("bem_factorization", in->factorization_seconds())
+        .add("bem_solve", in->solve_seconds())
+        .add("coupling_exchange", in->exchange_seconds());
+  }
   io::JsonObject ref;
   ref.add("n0", sim.reference().n0)
       .add("n0_laplacian", sim.reference().n0_lap)
@@ -80,7 +87,7 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
 RunResult run_case(const Case& c, const RunOptions& options) {
   if (c.threads > 0) omp_set_num_threads(c.threads);
   MpsSimulation sim(c);  // may throw InputError before anything is written
-  const probes::ProbeSet probe_set(c.probes, sim.reference());
+  const probes::ProbeSet probe_set(probes::case_probes(c), sim.reference());
 
   const auto& out = options.outdir;
   std::error_code ec;
@@ -91,6 +98,11 @@ RunResult run_case(const Case& c, const RunOptions& options) {
 
   io::CsvWriter probe_csv(out / "probes.csv", probe_set.names());
   io::PvdWriter pvd(out / "particles.pvd");
+  // The interface state (seed paper, Fig. 7): one row per BEM node and output frame.
+  std::unique_ptr<io::CsvWriter> interface_csv;
+  if (sim.hybrid_interface())
+    interface_csv = std::make_unique<io::CsvWriter>(out / "interface.csv",
+                                                    std::vector<std::string>{"x", "phi", "u", "w"});
   std::vector<double> values;
   RunStats st;
   const auto t_start = Clock::now();
@@ -102,6 +114,14 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     io::write_vtu(out / name, sim.particles(), sim.time());
     pvd.add_frame(sim.time(), out / name);
     probe_csv.flush();
+    if (const auto* in = sim.hybrid_interface()) {
+      for (std::size_t k = 0; k < in->node_x().size(); ++k) {
+        const Vec2 v = in->velocity_at(in->node_x()[k]);
+        const double row[4] = {in->node_x()[k], in->node_phi()[k], v.x, v.z};
+        interface_csv->add_row(sim.time(), row);
+      }
+      interface_csv->flush();
+    }
     sim.phase_times().output += seconds_since(t0);
   };
   auto sample_probes = [&] {

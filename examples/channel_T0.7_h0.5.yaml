@@ -1,0 +1,19 @@
+# Hybrid MPS-BEM wave channel of the seed paper (Sueyoshi, Kihara & Kashiwagi, Table 1):
+# tank 5 m long, water depth h = 0.5 m, interface at z = -d = -0.15 m, plunger wave maker
+# oscillating with period T = 0.7 s and amplitude 2.5 cm. Linear theory: wavelength
+# 0.76 m (the paper's hybrid result: 0.77 m).
+# --set hybrid=false runs the same tank with particles down to the bottom.
+name: channel_T0.7_h0.5
+description: Plunger-generated regular waves, T = 0.7 s, h = 0.5 m, hybrid with d = 0.15 m
+spacing: 0.01
+time:
+  end: 10.0
+  dt_max: 1.0e-3
+  output_interval: 0.1
+  probe_interval: 0.02
+geometry:
+  channel: {length: 5.0, depth: 0.5, wall_height: 0.15}
+hybrid: true
+interface: {depth: 0.15, smoothing: binomial, smoothing_width: 5}
+wavemaker: {type: plunger, period: 0.7, amplitude: 0.025, ramp_periods: 2, draft: 0.08, width: 0.3, top: 0.1}
+gauges: {from: 0.4, to: 4.9, step: 0.1}

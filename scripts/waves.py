@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+"""Regular-wave analysis of a hywave run: linear dispersion, wavelength and wave height from the
+gauge array (probes named eta_<x in mm>).
+
+For each gauge, eta(t) is fitted by least squares with a0 + a cos(wt) + b sin(wt) over a window
+that starts when the steady wave train has arrived (end of the ramp + travel at the group
+velocity + one period) and ends before the reflection from the far wall returns. The phase
+atan2(b, a) grows along the tank as k x; its slope over the gauges gives k and the wavelength.
+
+Usage: waves.py OUTDIR [--json]
+"""
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import hywave_io  # noqa: E402
+
+
+def dispersion(period, depth, g=9.81):
+    """Linear theory: omega^2 = g k tanh(k h). Returns k, wavelength, phase and group speed."""
+    omega = 2 * math.pi / period
+    k = omega * omega / g  # deep water start
+    for _ in range(100):
+        f = g * k * math.tanh(k * depth) - omega * omega
+        df = g * math.tanh(k * depth) + g * k * depth / math.cosh(k * depth) ** 2
+        k_new = k - f / df
+        if abs(k_new - k) < 1e-14 * k:
+            k = k_new
+            break
+        k = k_new
+    c = omega / k
+    kh = k * depth
+    cg = 0.5 * c * (1 + 2 * kh / math.sinh(2 * kh))
+    return {"k": k, "wavelength": 2 * math.pi / k, "c": c, "cg": cg, "kh": kh}
+
+
+def gauge_columns(probes):
+    cols = []
+    for name in probes:
+        if name.startswith("eta_") and name[4:].isdigit():
+            cols.append((int(name[4:]) / 1000.0, name))
+    return sorted(cols)
+
+
+def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=1.0):
+    pr = hywave_io.read_probes(outdir)
+    t = pr["t"]
+    theory = dispersion(period, depth, g)
+    cg = theory["cg"]
+    omega = 2 * math.pi / period
+    rows = []
+    for x, name in gauge_columns(pr):
+        t0 = ramp_periods * period + x / cg + margin_periods * period
+        t1 = min(t[-1], (2 * length - x) / cg - 0.5 * period)
+        m = (t >= t0) & (t <= t1) & np.isfinite(pr[name])
+        if t1 - t0 < 2 * period or m.sum() < 20:
+            continue
+        tt, ee = t[m], pr[name][m]
+        A = np.column_stack([np.ones_like(tt), np.cos(omega * tt), np.sin(omega * tt)])
+        coef, *_ = np.linalg.lstsq(A, ee, rcond=None)
+        amp = math.hypot(coef[1], coef[2])
+        rows.append({"x": x, "t0": t0, "t1": t1, "amplitude": amp, "height": 2 * amp,
+                     "phase": math.atan2(coef[2], coef[1]), "mean": coef[0],
+                     "crest_to_trough": float(np.max(ee) - np.min(ee))})
+    result = {"theory": theory, "gauges": rows, "period": period, "depth": depth}
+    if len(rows) >= 3:
+        xs = np.array([r["x"] for r in rows])
+        ph = np.unwrap(np.array([r["phase"] for r in rows]))
+        k, b = np.polyfit(xs, ph, 1)
+        resid = ph - (k * xs + b)
+        result["k"] = float(k)
+        result["wavelength"] = float(2 * math.pi / k) if k > 0 else float("nan")
+        result["wavelength_error"] = result["wavelength"] / theory["wavelength"] - 1
+        result["phase_rms_residual"] = float(np.sqrt(np.mean(resid ** 2)))
+        result["x_range"] = [float(xs.min()), float(xs.max())]
+        # Height decay: linear fit of log(H) along x, expressed per wavelength.
+        hs = np.array([r["height"] for r in rows])
+        if np.all(hs > 0):
+            slope, _ = np.polyfit(xs, np.log(hs), 1)
+            result["height_decay_per_wavelength"] = float(1 - math.exp(slope * theory["wavelength"]))
+        result["mean_height"] = float(hs.mean())
+    return result
+
+
+def analyse_run(outdir):
+    case = hywave_io.read_case(outdir)
+    wm = case["wavemaker"]
+    ch = case["geometry"]["channel"]
+    return analyse(outdir, float(wm["period"]), float(ch["depth"]), float(ch["length"]),
+                   float(wm.get("ramp_periods", 2.0)), float(case.get("gravity", 9.81)))
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__)
+        return 2
+    res = analyse_run(argv[1])
+    if "--json" in argv:
+        print(json.dumps(res, indent=2))
+        return 0
+    th = res["theory"]
+    print(f"linear theory: L = {th['wavelength']:.4f} m, kh = {th['kh']:.3f}, cg = {th['cg']:.3f} m/s")
+    for r in res["gauges"]:
+        print(f"  x = {r['x']:.2f} m  H = {1e3 * r['height']:.2f} mm  window [{r['t0']:.1f}, {r['t1']:.1f}] s")
+    if "wavelength" in res:
+        print(f"simulated: L = {res['wavelength']:.4f} m over x in {res['x_range']} "
+              f"(error {100 * res['wavelength_error']:+.2f} %, phase rms residual "
+              f"{res['phase_rms_residual']:.3f} rad)")
+        if "height_decay_per_wavelength" in res:
+            print(f"height decay: {100 * res['height_decay_per_wavelength']:.2f} % per wavelength")
+    else:
+        print("not enough gauges with a clean window")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
