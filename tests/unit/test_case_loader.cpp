@@ -464,12 +464,21 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 73u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 72u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
   // The resolved YAML of a case using every optional part mentions every leaf key name.
-  const std::string yaml = resolved_case_yaml(load(kValid));
+  // A channel case covers the parts a fluid-block case cannot have (channel, wave maker, gauges).
+  const std::string channel =
+      "spacing: 0.01\n"
+      "time: {end: 1.0}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.5}}\n"
+      "hybrid: true\n"
+      "wavemaker: {period: 1.0, amplitude: 0.02}\n"
+      "gauges: {from: 0.5, to: 1.5}\n";
+  const std::string yaml = resolved_case_yaml(load(kValid)) +
+                           resolved_case_yaml(load_case_from_string(channel, "channel.yaml"));
   for (const std::string& key : known_case_keys()) {
     const std::string leaf = key.substr(key.find_last_of(".]") + 1);
     if (leaf == "polygon" || leaf == "rectangle") continue;  // one of the two per block
