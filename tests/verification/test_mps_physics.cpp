@@ -73,14 +73,16 @@ TEST(StillTank, HydrostaticPressureAndFlatSurface) {
   // Mean bottom pressure and mid-depth pressure within 2% of rho g depth.
   EXPECT_NEAR(p_sum / samples / (rho_g * 0.2), 1.0, 0.02);
   EXPECT_NEAR(p_mid_sum / samples / (rho_g * 0.1), 1.0, 0.03);
-  // The surface stays level to within particle noise: no two gauges differ by 1.5 spacings
-  // (the full case in scripts/validate.py reports the exact figure against its 0.5 l0 goal).
-  EXPECT_LT(worst_spread, 1.5 * c.spacing);
+  // The surface stays level to within particle noise: no two gauges differ by 0.65 spacings
+  // (0.54 l0 with the default symmetric gradient; 0.69 l0 with K&O's eq. 13 "minimum" form;
+  // the full case in scripts/validate.py reports the exact figure against its 0.5 l0 goal).
+  EXPECT_LT(worst_spread, 0.65 * c.spacing);
   // And the water stays nearly still: noise far below the free-fall speed sqrt(2 g h) = 2 m/s.
   double u_max = 0.0;
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     u_max = std::max(u_max, norm(sim.particles().velocity[i]));
-  EXPECT_LT(u_max, 0.25);
+  // 0.094 m/s at t = 1 s with the symmetric gradient (0.149 m/s with "minimum").
+  EXPECT_LT(u_max, 0.12);
 }
 
 TEST(CollapsingColumn, FrontSpeedVolumeAndEnergy) {

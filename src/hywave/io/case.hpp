@@ -24,6 +24,16 @@ struct MpsParameters {
   double surface_threshold = 0.97;  ///< beta: free surface where n* < beta n0 [-]
   double collision_distance = 0.5;  ///< particles closer than this are pushed apart [l0]
   double collision_restitution = 0.2;  ///< restitution coefficient of that collision [-]
+  /// Pressure gradient model: "symmetric" ((P_i + P_j) pair form, momentum conserving),
+  /// "minimum" (K&O 1996 eq. 13) or "corrected_minimum" (eq. 13 with the Khayyer & Gotoh 2011
+  /// corrective matrix). "symmetric" is the default: the still tank's noise decays instead of
+  /// growing, at the same dam-break front.
+  std::string pressure_gradient = "symmetric";
+  /// Particle shifting after each step: "none" or "fickian" (Lind et al. 2012 JCP 231 eq. 9-11,
+  /// in the MPS form of Khayyer et al. 2017: dr = -D grad C, normal part removed near the free
+  /// surface).
+  std::string shifting = "none";
+  double shifting_coefficient = 0.01;  ///< A: diffusion coefficient D = A l0^2 per step [-]
 };
 
 /// Pressure Poisson equation and its solver.

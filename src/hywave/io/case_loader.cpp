@@ -31,6 +31,8 @@ using io_detail::SourceContext;
 
 const std::vector<std::string> kNegativePressure{"clamp", "allow"};
 const std::vector<std::string> kPressureSources{"mixed", "number_density"};
+const std::vector<std::string> kShifting{"none", "fickian"};
+const std::vector<std::string> kPressureGradients{"symmetric", "minimum", "corrected_minimum"};
 const std::vector<std::string> kSolidSides{"auto", "left", "right"};
 const std::vector<std::string> kProbeKinds{"pressure", "elevation", "front"};
 
@@ -119,6 +121,10 @@ void read_mps(MapReader& r, MpsParameters& m) {
       r.number("collision_distance", m.collision_distance, between(0.0, true, 1.0, false));
   m.collision_restitution =
       r.number("collision_restitution", m.collision_restitution, between(0.0, true, 1.0, true));
+  m.pressure_gradient = r.choice("pressure_gradient", m.pressure_gradient, kPressureGradients);
+  m.shifting = r.choice("shifting", m.shifting, kShifting);
+  m.shifting_coefficient =
+      r.number("shifting_coefficient", m.shifting_coefficient, between(0.0, true, 0.5, true));
   r.finish();
 }
 
@@ -440,6 +446,9 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "surface_threshold", c.mps.surface_threshold);
   emit_number(out, "collision_distance", c.mps.collision_distance);
   emit_number(out, "collision_restitution", c.mps.collision_restitution);
+  emit_name(out, "pressure_gradient", c.mps.pressure_gradient);
+  emit_name(out, "shifting", c.mps.shifting);
+  emit_number(out, "shifting_coefficient", c.mps.shifting_coefficient);
   out << YAML::EndMap;
 
   out << YAML::Key << "pressure" << YAML::Value << YAML::BeginMap;

@@ -119,8 +119,11 @@ StepReport MpsSimulation::advance(double dt) {
   }
   {
     ScopedTimer t(times_.correction);
-    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, c.gravity, dt, scratch_vec_,
-                             scratch_dbl_);
+    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, c.gravity, dt,
+                             c.mps.pressure_gradient, scratch_vec_, scratch_dbl_);
+    if (c.mps.shifting == "fickian")
+      mps::particle_shifting(s, neighbors_, ref_, c.mps.shifting_coefficient, 0.1 * c.spacing,
+                             scratch_vec_, shift_vec_, shift_du_);
   }
   time_ += dt;
   ++steps_;

@@ -77,6 +77,7 @@ class MpsSimulation {
   std::vector<Vec2> built_at_;  // positions when the neighbour list was built
   std::vector<Vec2> scratch_vec_;
   std::vector<double> scratch_dbl_;
+  std::vector<Vec2> shift_vec_, shift_du_;  // particle shifting
   std::vector<std::uint8_t> lost_flag_;
 };
 
