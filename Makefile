@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 DEMO_CASE ?= examples/dambreak.yaml
 CMAKE_FLAGS ?=
 DEPS := cmake g++ make libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libgtest-dev \
-        libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib
+        libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-yaml
 
 .PHONY: deps build demo test bench validate clean
 

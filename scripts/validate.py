@@ -38,8 +38,10 @@ import numpy as np  # noqa: E402
 
 import hywave_io  # noqa: E402
 import render  # noqa: E402
+import waves  # noqa: E402
+from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
-CASES = ["hydrostatic", "dambreak", "bem"]
+CASES = ["hydrostatic", "dambreak", "bem", "channel"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -48,6 +50,7 @@ HYDRO_R2_MIN = 0.999
 HYDRO_FLAT_TOL_SPACINGS = 0.5
 DAMBREAK_REL_TOL = 0.05
 DAMBREAK_T_MAX = 3.0
+WAVELENGTH_REL_TOL = 0.02   # issue target: within 2% of linear theory (aim 1%)
 DAMBREAK_L = 0.146          # column width [m] of examples/dambreak.yaml
 HYDRO_DEPTH = 0.5           # water depth [m] of examples/hydrostatic.yaml, surface at z = 0
 FINE_RUN_BUDGET_S = 600.0   # the finest dam-break resolution runs only if estimated under this
@@ -55,11 +58,13 @@ FINE_RUN_BUDGET_S = 600.0   # the finest dam-break resolution runs only if estim
 SETTINGS = {
     # name: dict of settings per mode
     "full": {
+        "channel": {"end": 10.0, "spacing": 0.01, "sweep_end": 12.0, "pure_mps": True},
         "hydrostatic": {"set": {}, "end": 2.0, "avg": (1.0, 2.0)},
         "dambreak": {"end": 0.4, "spacings": [0.0073, 0.00365], "optional": [0.001825],
                      "primary": 0.00365},
     },
     "quick": {
+        "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
         "hydrostatic": {"set": {"spacing": 0.02}, "end": 1.0, "avg": (0.5, 1.0)},
         "dambreak": {"end": 0.26, "spacings": [0.0073], "optional": [], "primary": 0.0073},
     },
@@ -451,6 +456,161 @@ def validate_bem(r):
 
 
 # ---------------------------------------------------------------------------------------------
+# ---------------------------------------------------------------------------------------------
+# Wave channel: wavelength against linear theory, wave-height decay, hybrid against pure MPS.
+
+TABLE1 = [  # (case file, paper's linear solution [m], paper's hybrid result [m])
+    ("examples/channel_T1.0_h0.15.yaml", 1.09, 1.08),
+    ("examples/channel_T1.0_h0.5.yaml", 1.51, 1.49),
+    ("examples/channel_T0.7_h0.5.yaml", 0.76, 0.77),
+]
+SWEEP = [  # other periods and depths in the range of the issue: (T, h, d)
+    (0.6, 0.3, 0.1), (0.8, 0.6, 0.15), (1.2, 0.8, 0.2), (1.4, 0.5, 0.2),
+]
+
+
+def channel_run_name(case_file, sets):
+    base = os.path.splitext(os.path.basename(case_file))[0]
+    tag = "".join(f"_{k.split('.')[-1]}{v}" for k, v in sorted(sets.items()))
+    return base + tag
+
+
+def validate_channel(r, figdir):
+    cfg = SETTINGS[r.mode]["channel"]
+    lines = ["## Wave channel (hybrid MPS-BEM)", "",
+             "Regular waves from the plunger wave maker in a 2D channel (seed paper, Fig. 4, "
+             "Table 1). The wavelength is measured from the gauge array: each gauge's record is "
+             "fitted with a sinusoid of the wave maker's period over a window after the steady "
+             "wave train has arrived and before the far wall's reflection returns (group "
+             "velocity of linear theory); the phase's slope along x gives k (scripts/waves.py).",
+             ""]
+    jobs = []
+    for case_file, _, _ in TABLE1:
+        sets = {"spacing": cfg["spacing"]}
+        jobs.append((channel_run_name(case_file, {}), case_file, cfg["end"], sets))
+    for T, h, d in SWEEP:
+        L = waves.dispersion(T, h)["wavelength"]
+        length = max(5.0, round(4.0 * L, 1))
+        sets = {"spacing": cfg["spacing"], "wavemaker.period": T, "geometry.channel.depth": h,
+                "interface.depth": d, "geometry.channel.length": length,
+                "gauges.to": round(length - 0.1, 2)}
+        jobs.append((f"sweep_T{T}_h{h}_d{d}", "examples/channel_T1.0_h0.5.yaml", cfg["sweep_end"],
+                     sets))
+    if cfg["pure_mps"]:
+        jobs.append(("channel_T1.0_h0.5_pure_mps", "examples/channel_T1.0_h0.5.yaml", cfg["end"],
+                     {"spacing": cfg["spacing"], "hybrid": "false"}))
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(*j)), jobs))
+
+    rows, analysed = [], {}
+    for (name, case_file, end, sets), (outdir, s, cmd) in results:
+        res = None
+        if s is not None and os.path.exists(os.path.join(outdir, "probes.csv")):
+            try:
+                res = waves.analyse_run(outdir)
+            except Exception as e:  # noqa: BLE001 - reported in the table
+                res = {"error": str(e)}
+        analysed[name] = (outdir, s, res, cmd)
+    lines += ["| run | T [s] | h [m] | d [m] | hybrid | particles | L theory [m] | L measured [m] "
+              "| error | result | height decay per wavelength | wall time |",
+              "|---|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|"]
+    for name, (outdir, s, res, cmd) in analysed.items():
+        case = {}
+        try:
+            import yaml
+            with open(os.path.join(outdir, "case.yaml")) as f:
+                case = yaml.safe_load(f)
+        except (OSError, ImportError):
+            pass
+        T = case.get("wavemaker", {}).get("period", float("nan"))
+        h = case.get("geometry", {}).get("channel", {}).get("depth", float("nan"))
+        hyb = case.get("hybrid", False)
+        d = case.get("interface", {}).get("depth", float("nan")) if hyb else h
+        npart = s["n_particles"]["total"] if s else "-"
+        wall = fmt_s(s["wall_time_s"]) if s else "-"
+        if res and "wavelength" in res:
+            err = res["wavelength_error"]
+            ok = abs(err) < WAVELENGTH_REL_TOL
+            decay = res.get("height_decay_per_wavelength", float("nan"))
+            lines.append(f"| {name} | {T:g} | {h:g} | {d:g} | {hyb} | {npart} | "
+                         f"{res['theory']['wavelength']:.4f} | {res['wavelength']:.4f} | "
+                         f"{100 * err:+.2f} % | **{pf(ok)}** | {100 * decay:.2f} % | {wall} |")
+        else:
+            why = (res or {}).get("error", "no clean gauge window" if s else "run failed")
+            status = s.get("status") if s else "no summary"
+            lines.append(f"| {name} | {T} | {h} | {d} | {hyb} | {npart} | - | - | - | "
+                         f"**FAIL** ({status}; {why}) | - | {wall} |")
+    lines += ["", f"Target: wavelength within {100 * WAVELENGTH_REL_TOL:g} % of linear theory. "
+              "Height decay: 1 - H(x + L)/H(x) from a fit of log H along the analysed gauges.", ""]
+
+    # Paper comparison (Table 1).
+    lines += ["Seed paper's Table 1 for comparison:", "",
+              "| case | paper: linear | paper: hybrid | hywave |", "|---|---:|---:|---:|"]
+    for case_file, lin, hyb in TABLE1:
+        name = channel_run_name(case_file, {})
+        res = analysed.get(name, (None, None, None, None))[2]
+        got = f"{res['wavelength']:.3f} m" if res and "wavelength" in res else "-"
+        lines.append(f"| {os.path.basename(case_file)} | {lin} m | {hyb} m | {got} |")
+    lines.append("")
+
+    # Hybrid vs pure MPS.
+    hyb = analysed.get("channel_T1.0_h0.5")
+    pure = analysed.get("channel_T1.0_h0.5_pure_mps")
+    if hyb and pure and hyb[1] and pure[1]:
+        hs, ps = hyb[1], pure[1]
+        lines += ["Hybrid against pure MPS on the same tank (T = 1.0 s, h = 0.5 m), same spacing "
+                  "and simulated time:", "",
+                  "| | particles | steps | wall time | us per particle-step |", "|---|---:|---:|---:|---:|",
+                  f"| hybrid (d = 0.15 m) | {hs['n_particles']['total']} | {hs['n_steps']} | "
+                  f"{fmt_s(hs['wall_time_s'])} | {hs['us_per_particle_step']:.2f} |",
+                  f"| pure MPS | {ps['n_particles']['total']} | {ps['n_steps']} | "
+                  f"{fmt_s(ps['wall_time_s'])} | {ps['us_per_particle_step']:.2f} |", "",
+                  f"Wall-time ratio pure/hybrid: **{ps['wall_time_s'] / hs['wall_time_s']:.2f}** "
+                  f"(paper: 69 h 50 min / 11 h 40 min = 6.0, with 101,234 and 31,204 particles).", ""]
+        for label, (od, s, res, _) in (("hybrid", hyb), ("pure MPS", pure)):
+            if res and res.get("gauges"):
+                g = {round(x["x"], 2): x["height"] for x in res["gauges"]}
+                pairs = ", ".join(f"H({x:g} m) = {1e3 * v:.1f} mm" for x, v in sorted(g.items())
+                                  if abs(x * 2 - round(x * 2)) < 1e-9)
+                lines.append(f"- wave heights, {label}: {pairs}")
+        lines.append("")
+
+    # Figures: gauge records and interface potential of the T = 1.0 s hybrid run.
+    if hyb and hyb[1]:
+        od = hyb[0]
+        pr = hywave_io.read_probes(od)
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 7))
+        for x in (1.0, 2.0, 3.0, 4.0):
+            key = f"eta_{int(round(1000 * x))}"
+            if key in pr:
+                ax1.plot(pr["t"], 1e3 * pr[key], lw=0.8, label=f"x = {x:g} m")
+        ax1.set_xlabel("t [s]")
+        ax1.set_ylabel("elevation [mm]")
+        ax1.set_title("Gauge records, hybrid channel T = 1.0 s, h = 0.5 m")
+        ax1.legend(fontsize=8)
+        ax1.grid(alpha=0.3)
+        ip = os.path.join(od, "interface.csv")
+        if os.path.exists(ip):
+            d = np.genfromtxt(ip, delimiter=",", names=True)
+            times = np.unique(d["t"])
+            for tq in (4.0, 6.0, 8.0):
+                if times.size and times.max() >= tq:
+                    t0 = times[np.argmin(abs(times - tq))]
+                    m = d["t"] == t0
+                    ax2.plot(d["x"][m], d["phi"][m] - d["phi"][m].mean(), lw=1, label=f"t = {t0:.1f} s")
+        ax2.set_xlabel("x [m]")
+        ax2.set_ylabel("phi - mean [m^2/s]")
+        ax2.set_title("Velocity potential along the interface (cf. the paper's Fig. 7)")
+        ax2.legend(fontsize=8)
+        ax2.grid(alpha=0.3)
+        fig.tight_layout()
+        fn = os.path.join(figdir, "channel.png")
+        fig.savefig(fn, dpi=110)
+        plt.close(fig)
+        lines += [f"![channel](figures/{os.path.basename(fn)})", ""]
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -497,6 +657,7 @@ def main(argv=None):
     ap.add_argument("--rerun", action="store_true", help="run again even when results are current")
     ap.add_argument("--end-time", type=float, help="development: cap every run's simulated time [s]")
     ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per run (default 1)")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at once where a case has several")
     ap.add_argument("--report", default=os.path.join(ROOT, "docs", "VALIDATION.md"),
                     help="report to write (default docs/VALIDATION.md)")
     args = ap.parse_args(argv)
@@ -521,6 +682,8 @@ def main(argv=None):
                 body += validate_dambreak(r, figdir)
             elif name == "bem":
                 body += validate_bem(r)
+            elif name == "channel":
+                body += validate_channel(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]

@@ -15,6 +15,7 @@ import os
 import sys
 
 import numpy as np
+import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hywave_io  # noqa: E402
@@ -87,7 +88,8 @@ def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=
 
 
 def analyse_run(outdir):
-    case = hywave_io.read_case(outdir)
+    with open(os.path.join(outdir, "case.yaml")) as f:
+        case = yaml.safe_load(f)
     wm = case["wavemaker"]
     ch = case["geometry"]["channel"]
     return analyse(outdir, float(wm["period"]), float(ch["depth"]), float(ch["length"]),

@@ -217,11 +217,13 @@ CaseEstimate estimate_case(const Case& c) {
     dt = std::min(c.time.dt_max, c.time.cfl * c.spacing / std::max(u, 1e-12));
   }
   e.estimated_steps = c.time.end / dt;
-  // Time a few steps of this case on this machine and scale.
+  // Time a few steps of this case on this machine and scale; the very first steps, from rest
+  // and a cold pressure guess, are left out of the timing.
+  for (int k = 0; k < 4; ++k) sim.advance(sim.next_dt());
   const auto t0 = Clock::now();
-  const int probe_steps = 3;
-  for (int k = 0; k < probe_steps; ++k) sim.advance(sim.next_dt());
-  e.estimated_seconds = seconds_since(t0) / probe_steps * e.estimated_steps;
+  const int timed_steps = 4;
+  for (int k = 0; k < timed_steps; ++k) sim.advance(sim.next_dt());
+  e.estimated_seconds = seconds_since(t0) / timed_steps * e.estimated_steps;
   return e;
 }
 

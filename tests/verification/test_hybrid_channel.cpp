@@ -1,0 +1,120 @@
+// A short hybrid MPS-BEM wave channel (reduced version of examples/channel_T0.7_h0.5.yaml):
+// the waves the plunger makes have the wavelength of linear theory, and the still channel stays
+// still across the interface.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+#include "hywave/io/case_loader.hpp"
+#include "hywave/probes/probes.hpp"
+#include "hywave/stepper/mps_simulation.hpp"
+
+using namespace hywave;
+
+namespace {
+
+double linear_wavenumber(double period, double depth, double g) {
+  const double omega = 2 * std::numbers::pi / period;
+  double k = omega * omega / g;
+  for (int it = 0; it < 100; ++it) {
+    const double f = g * k * std::tanh(k * depth) - omega * omega;
+    const double df = g * std::tanh(k * depth) + g * k * depth / std::pow(std::cosh(k * depth), 2);
+    k -= f / df;
+  }
+  return k;
+}
+
+/// Phase of a0 + a cos(wt) + b sin(wt) fitted to (t, eta).
+double fitted_phase(const std::vector<double>& t, const std::vector<double>& eta, double omega,
+                    double* amplitude) {
+  Eigen::MatrixXd A(t.size(), 3);
+  Eigen::VectorXd y(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    A(i, 0) = 1.0;
+    A(i, 1) = std::cos(omega * t[i]);
+    A(i, 2) = std::sin(omega * t[i]);
+    y(i) = eta[i];
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(y);
+  *amplitude = std::hypot(c(1), c(2));
+  return std::atan2(c(2), c(1));
+}
+
+}  // namespace
+
+TEST(HybridChannel, WavelengthMatchesLinearTheory) {
+  const double T = 0.7, h = 0.5;
+  const Case c = load_case_from_string(
+      "spacing: 0.01\n"
+      "time: {end: 5.2, dt_max: 1.0e-3}\n"
+      "geometry: {channel: {length: 3.0, depth: 0.5, wall_height: 0.12}}\n"
+      "hybrid: true\n"
+      "interface: {depth: 0.15}\n"
+      "wavemaker: {period: 0.7, amplitude: 0.02, ramp_periods: 1, draft: 0.08, width: 0.3}\n",
+      "short_channel.yaml");
+  MpsSimulation sim(c);
+  ASSERT_NE(sim.hybrid_interface(), nullptr);
+  const double k = linear_wavenumber(T, h, c.gravity);
+  const double omega = 2 * std::numbers::pi / T;
+  // Group velocity 0.55 m/s: the steady train reaches x = 1.3 m by about 4 s; the far wall's
+  // reflection comes back after 8 s.
+  const std::vector<double> xs{0.8, 0.9, 1.0, 1.1, 1.2, 1.3};
+  std::vector<double> ts;
+  std::vector<std::vector<double>> eta(xs.size());
+  double next = 0.0;
+  while (sim.time() < c.time.end) {
+    sim.advance(sim.next_dt());
+    if (sim.time() >= 3.9 && sim.time() >= next) {
+      ts.push_back(sim.time());
+      for (std::size_t g = 0; g < xs.size(); ++g)
+        eta[g].push_back(probes::elevation_at(sim.particles(), c.spacing, xs[g]));
+      next = sim.time() + 0.01;
+    }
+  }
+  EXPECT_EQ(sim.lost_particles(), 0u);
+  std::vector<double> phase(xs.size());
+  double mean_amp = 0.0;
+  for (std::size_t g = 0; g < xs.size(); ++g) {
+    double amp = 0.0;
+    phase[g] = fitted_phase(ts, eta[g], omega, &amp);
+    mean_amp += amp / xs.size();
+    if (g > 0)
+      while (phase[g] - phase[g - 1] < -std::numbers::pi) phase[g] += 2 * std::numbers::pi;
+  }
+  EXPECT_GT(mean_amp, 0.004);  // a real wave train, not noise (l0 = 0.01 m)
+  // Least-squares slope of the phase along x is the wavenumber.
+  double sx = 0, sp = 0, sxx = 0, sxp = 0;
+  for (std::size_t g = 0; g < xs.size(); ++g) {
+    sx += xs[g], sp += phase[g], sxx += xs[g] * xs[g], sxp += xs[g] * phase[g];
+  }
+  const double n = static_cast<double>(xs.size());
+  const double k_measured = (n * sxp - sx * sp) / (n * sxx - sx * sx);
+  EXPECT_NEAR(k_measured / k, 1.0, 0.04) << "wavelength " << 2 * std::numbers::pi / k_measured
+                                         << " m, linear theory " << 2 * std::numbers::pi / k;
+}
+
+TEST(HybridChannel, StillWaterStaysStillAcrossTheInterface) {
+  const Case c = load_case_from_string(
+      "spacing: 0.01\n"
+      "time: {end: 2.0}\n"
+      "geometry: {channel: {length: 1.5, depth: 0.5, wall_height: 0.1}}\n"
+      "hybrid: true\n"
+      "interface: {depth: 0.15}\n",
+      "still_channel.yaml");
+  MpsSimulation sim(c);
+  double worst_w = 0.0;
+  while (sim.time() < c.time.end) {
+    sim.advance(sim.next_dt());
+    if (sim.time() > 1.0)
+      for (double x : {0.3, 0.75, 1.2})
+        worst_w = std::max(worst_w, std::abs(sim.hybrid_interface()->velocity_at(x).z));
+  }
+  EXPECT_EQ(sim.lost_particles(), 0u);
+  // The interface moves with the particle noise only: far below the wave orbital speeds
+  // (~0.1 m/s) of the channel cases.
+  EXPECT_LT(worst_w, 0.03);
+  for (double x : {0.3, 0.75, 1.2})
+    EXPECT_NEAR(probes::elevation_at(sim.particles(), c.spacing, x), 0.0, c.spacing);
+}
