@@ -4,6 +4,7 @@
 name: channel_T1.0_h0.15
 description: Plunger-generated regular waves, T = 1.0 s, h = 0.15 m, particles to the bottom (the paper's "fixed bottom" case)
 spacing: 0.01
+mps: {pressure_gradient: corrected_minimum}   # best wave propagation, see docs/case-format.md
 time:
   end: 10.0
   dt_max: 1.0e-3

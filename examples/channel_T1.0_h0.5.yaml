@@ -6,6 +6,7 @@
 name: channel_T1.0_h0.5
 description: Plunger-generated regular waves, T = 1.0 s, h = 0.5 m, hybrid with d = 0.15 m
 spacing: 0.01
+mps: {pressure_gradient: corrected_minimum}   # best wave propagation, see docs/case-format.md
 time:
   end: 10.0
   dt_max: 1.0e-3

@@ -23,10 +23,10 @@ TEST(InterfaceFilters, BinomialRemovesTheNodeToNodeWaveAndKeepsLinearFields) {
   std::vector<double> out(n);
   const auto saw = sample(n, [](int i) { return (i % 2 ? -1.0 : 1.0); });
   coupling::binomial(saw, 5, out);
-  for (int i = 2; i < n - 2; ++i) EXPECT_NEAR(out[i], 0.0, 1e-14);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(out[i], 0.0, 1e-14);  // also at the mirrored ends
   const auto lin = sample(n, [](int i) { return 0.3 + 0.1 * i; });
   coupling::binomial(lin, 5, out);
-  for (int i = 0; i < n; ++i) EXPECT_NEAR(out[i], lin[i], 1e-12);
+  for (int i = 2; i < n - 2; ++i) EXPECT_NEAR(out[i], lin[i], 1e-12);
   // A resolved wave (20 nodes per wavelength) loses only 1 - cos^4(pi/20) = 5% of its amplitude.
   const auto wave = sample(n, [](int i) { return std::cos(2 * std::numbers::pi * i / 20.0); });
   coupling::binomial(wave, 5, out);
@@ -38,7 +38,7 @@ TEST(InterfaceFilters, SavitzkyGolayIsExactForQuadratics) {
   std::vector<double> out(n);
   const auto q = sample(n, [](int i) { return 1.0 - 0.2 * i + 0.03 * i * i; });
   coupling::savitzky_golay(q, 7, out);
-  for (int i = 0; i < n; ++i) EXPECT_NEAR(out[i], q[i], 1e-11) << i;
+  for (int i = 3; i < n - 3; ++i) EXPECT_NEAR(out[i], q[i], 1e-11) << i;
   // ... and it does not remove the node-to-node wave, which is why it is not the default.
   const auto saw = sample(n, [](int i) { return (i % 2 ? -1.0 : 1.0); });
   coupling::savitzky_golay(saw, 5, out);
@@ -50,7 +50,7 @@ TEST(InterfaceFilters, RunningAverageIsTheWindowMean) {
   std::vector<double> out(v.size());
   coupling::running_average(v, 3, out);
   EXPECT_DOUBLE_EQ(out[3], 14.0 / 3.0);
-  EXPECT_DOUBLE_EQ(out[0], 0.0);  // the window shrinks to one node at the ends
+  EXPECT_DOUBLE_EQ(out[0], 2.0 / 3.0);  // mirrored across the wall: (1 + 0 + 1) / 3
 }
 
 TEST(PlungerMotion, RampedSineWithConsistentVelocity) {

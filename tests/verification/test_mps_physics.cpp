@@ -71,8 +71,8 @@ TEST(StillTank, HydrostaticPressureAndFlatSurface) {
   }
   EXPECT_EQ(sim.lost_particles(), 0u);
   // Mean bottom pressure and mid-depth pressure within 2% of rho g depth.
-  EXPECT_NEAR(p_sum / samples / (rho_g * 0.2), 1.0, 0.02);
-  EXPECT_NEAR(p_mid_sum / samples / (rho_g * 0.1), 1.0, 0.03);
+  EXPECT_NEAR(p_sum / samples / (rho_g * 0.2), 1.0, 0.02) << "bottom";
+  EXPECT_NEAR(p_mid_sum / samples / (rho_g * 0.1), 1.0, 0.03) << "mid";
   // The surface stays level to within particle noise: no two gauges differ by 0.65 spacings
   // (0.54 l0 with the default symmetric gradient; 0.69 l0 with K&O's eq. 13 "minimum" form;
   // the full case in scripts/validate.py reports the exact figure against its 0.5 l0 goal).

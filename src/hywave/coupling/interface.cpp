@@ -15,29 +15,38 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
+/// The interface meets the end walls, where the flow has no normal velocity: data are continued
+/// evenly across them (index -j is index j), so the filters keep their full window at the ends.
+double mirrored(std::span<const double> in, int i) {
+  const int n = static_cast<int>(in.size());
+  if (n == 1) return in[0];
+  const int period = 2 * (n - 1);
+  i = ((i % period) + period) % period;
+  return in[i < n ? i : period - i];
+}
+
 void running_average(std::span<const double> in, int width, std::span<double> out) {
   const int n = static_cast<int>(in.size()), m = width / 2;
   for (int i = 0; i < n; ++i) {
-    const int h = std::min({m, i, n - 1 - i});  // symmetric window shrinks at the ends
     double s = 0.0;
-    for (int j = -h; j <= h; ++j) s += in[i + j];
-    out[i] = s / (2 * h + 1);
+    for (int j = -m; j <= m; ++j) s += mirrored(in, i + j);
+    out[i] = s / (2 * m + 1);
   }
 }
 
 void savitzky_golay(std::span<const double> in, int width, std::span<double> out) {
   // Least-squares quadratic over 2m+1 points, evaluated at the centre (Savitzky & Golay 1964):
   // c_j = 3 (3m^2 + 3m - 1 - 5 j^2) / ((2m + 1)(4m^2 + 4m - 3)). Exact for quadratics.
-  const int n = static_cast<int>(in.size()), m = width / 2;
+  const int n = static_cast<int>(in.size()), h = width / 2;
   for (int i = 0; i < n; ++i) {
-    const int h = std::min({m, i, n - 1 - i});
     if (h < 2) {
       out[i] = in[i];
       continue;
     }
     const double norm = (2.0 * h + 1.0) * (4.0 * h * h + 4.0 * h - 3.0);
     double s = 0.0;
-    for (int j = -h; j <= h; ++j) s += 3.0 * (3.0 * h * h + 3.0 * h - 1.0 - 5.0 * j * j) * in[i + j];
+    for (int j = -h; j <= h; ++j)
+      s += 3.0 * (3.0 * h * h + 3.0 * h - 1.0 - 5.0 * j * j) * mirrored(in, i + j);
     out[i] = s / norm;
   }
 }
@@ -46,12 +55,11 @@ void binomial(std::span<const double> in, int width, std::span<double> out) {
   // Weights C(2m, m + j) / 4^m: a discrete Gaussian whose response cos^(2m)(k l / 2) vanishes
   // at the node-to-node (Nyquist) wavenumber, where the explicit MPS-BEM exchange is least
   // damped, and is 1 - O((k l)^2) for resolved waves.
-  const int n = static_cast<int>(in.size()), m = width / 2;
+  const int n = static_cast<int>(in.size()), h = width / 2;
   for (int i = 0; i < n; ++i) {
-    const int h = std::min({m, i, n - 1 - i});
     double s = 0.0, wsum = 0.0, w = 1.0;  // w = C(2h, h + j), built incrementally from j = -h
     for (int j = -h; j <= h; ++j) {
-      s += w * in[i + j];
+      s += w * mirrored(in, i + j);
       wsum += w;
       w = w * (h - j) / (h + j + 1);
     }

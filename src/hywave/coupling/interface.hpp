@@ -9,7 +9,9 @@
 //  2. the potential at the nodes is advanced, Phi += dt * rate (linearised Bernoulli, eq. 4,
 //     integrated at the fixed nodes of the interface);
 //  3. the lower region is solved by back-substitution (bem::LowerRegionSolver);
-//  4. every particle of the interface group gets the velocity (dPhi/dx, dPhi/dz) at its x.
+//  4. every particle of the interface group moves with (dPhi/dx, dPhi/dz) at its x. (Moving
+//     them vertically only, as the paper's Fig. 5 suggests, was tried: neighbouring columns then
+//     separate and let fluid particles fall through the row.)
 // The BEM's upper boundary is the interface particles' row, z = -(d + l0/2): the interface
 // polyline z = -d is where the particles above see their boundary, as for any wall.
 #pragma once

@@ -134,7 +134,10 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
     g = g * k;
     mxx *= k; mxz *= k; mzz *= k;
     const double det = mxx * mzz - mxz * mxz;
-    if (det > 0.1) {  // well-conditioned (1 on a full lattice); else the plain model
+    // Only where the neighbourhood is nearly complete (det = 1 on a full lattice): at the free
+    // surface the matrix is near-singular and its inverse would amplify the stabilising
+    // (P_i - P^_i) part of the sum into spurious forces that feed energy into the flow.
+    if (!s.surface[i] && det > 0.5) {
       g = Vec2{(mzz * g.x - mxz * g.z) / det, (mxx * g.z - mxz * g.x) / det};
     }
     grad[i] = g;
