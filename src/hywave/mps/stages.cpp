@@ -96,10 +96,13 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid) continue;
-    // Dummies take the hydrostatic extrapolation P_j = P_i + rho g (z_i - z_j), as in the PPE.
+    // Dummies take the extrapolation P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i), as in
+    // the PPE (a_j: acceleration of a moving wall, zero for fixed ones).
     const double rho_g = density * gravity;
     auto pressure_seen = [&](std::size_t j) {
-      return s.kind[j] == Kind::Dummy ? p[i] + rho_g * (s.position[i].z - s.position[j].z) : p[j];
+      if (s.kind[j] != Kind::Dummy) return p[j];
+      return p[i] + rho_g * (s.position[i].z - s.position[j].z) -
+             density * dot(s.acceleration[j], s.position[j] - s.position[i]);
     };
     const double p_ref = ref_min ? p_min[i] : p[i];
     if (symmetric) {

@@ -27,6 +27,7 @@ void ParticleSet::permute(const std::vector<std::uint32_t>& order) {
   apply(group, order, scratch_i32_);
   apply(position, order, scratch_vec_);
   apply(velocity, order, scratch_vec_);
+  apply(acceleration, order, scratch_vec_);
   apply(pressure, order, scratch_dbl_);
   apply(number_density, order, scratch_dbl_);
   apply(surface, order, scratch_u8_);
@@ -38,6 +39,7 @@ void ParticleSet::remove_if(const std::vector<std::uint8_t>& remove) {
   compact(group, remove);
   compact(position, remove);
   compact(velocity, remove);
+  compact(acceleration, remove);
   compact(pressure, remove);
   compact(number_density, remove);
   compact(surface, remove);

@@ -29,6 +29,7 @@ struct ParticleSet {
   std::vector<std::int32_t> group;   ///< solid body a wall/dummy particle belongs to (-1: fixed)
   std::vector<Vec2> position;        ///< [m]
   std::vector<Vec2> velocity;        ///< [m/s]
+  std::vector<Vec2> acceleration;    ///< of moving wall and dummy particles (zero otherwise) [m/s^2]
   std::vector<double> pressure;      ///< [Pa]
   std::vector<double> number_density;  ///< n_i, dimensionless (Koshizuka & Oka 1996, eq. 4)
   std::vector<std::uint8_t> surface;   ///< 1 when flagged free surface (n* < beta n0)
@@ -41,6 +42,7 @@ struct ParticleSet {
     group.push_back(body);
     position.push_back(r);
     velocity.push_back({0.0, 0.0});
+    acceleration.push_back({0.0, 0.0});
     pressure.push_back(0.0);
     number_density.push_back(0.0);
     surface.push_back(0);

@@ -62,6 +62,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     const std::uint32_t diag = k++;
     double sum_w = 0.0;
     double hydro = 0.0;
+    double inertia = 0.0;  // sum_j w a_j.(r_j - r_i) over dummies of accelerating walls
     double div = 0.0;  // sum_j (u_j - u_i).r_ij / r^2 w, over all kinds (dummies carry wall velocity)
     for (std::uint32_t j : nl.of(i)) {
       const Vec2 d = pos[j] - pos[i];
@@ -71,9 +72,11 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
       if (r2 >= re2) continue;
       const double w = mps::weight(std::sqrt(r2), ref.re_lap);
       if (s.kind[j] == Kind::Dummy) {
-        // Dummy pressure extrapolated hydrostatically from i: P_j = P_i + rho g (z_i - z_j),
-        // a Neumann condition dP/dn = rho g.n at the wall; it goes to the right-hand side.
+        // Dummy pressure extrapolated from i with the momentum balance of the wall's fluid:
+        // P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i), a Neumann condition
+        // dP/dn = rho (g - a).n at a wall accelerating with a; it goes to the right-hand side.
         hydro += w * (pos[i].z - pos[j].z);
+        inertia += w * dot(s.acceleration[j], d);
         continue;
       }
       sum_w += w;
@@ -85,7 +88,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     }
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
-    sys.b[r] = c * density * gravity * hydro + nd_weight * (s.number_density[i] - ref.n0) +
+    sys.b[r] = c * density * (gravity * hydro - inertia) + nd_weight * (s.number_density[i] - ref.n0) +
                div_weight * (mps::kDim / ref.n0) * div;
     sys.x[r] = s.pressure[i];
   }

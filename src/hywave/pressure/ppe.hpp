@@ -17,8 +17,9 @@
 // deforming fluid free of the noise the number-density term alone produces.
 //
 // with P_j = 0 on free-surface particles (Dirichlet) and, for dummy particles behind a wall, the
-// hydrostatic extrapolation P_j = P_i + rho g (z_i - z_j) (a Neumann condition dP/dn = rho g.n
-// on the wall, as in Amaro Junior et al.'s PolyMPS), whose terms move to the right-hand side. The matrix is
+// extrapolation P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i) (a Neumann condition
+// dP/dn = rho (g - a).n on a wall accelerating with a; the hydrostatic part as in Amaro Junior
+// et al.'s PolyMPS), whose terms move to the right-hand side. The matrix is
 // symmetric positive definite (w_ij = w_ji), so conjugate gradients apply.
 #pragma once
 #include <cstdint>

@@ -86,17 +86,27 @@ void MpsSimulation::refresh_neighbors() {
 
 void MpsSimulation::move_solids(double dt) {
   ParticleSet& s = particles_;
+  const std::size_t n = s.size();
+  // Keep the old velocities of the moving solids in `acceleration` for the difference below.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.kind[i] != Kind::Fluid && s.group[i] != geometry::kFixed) s.acceleration[i] = s.velocity[i];
   if (interface_) {
     interface_->advance_potential(s, dt);  // seed eq. (4) and Fig. 3: P -> Phi -> BEM
     interface_->set_velocities(s);         // (dPhi/dx, dPhi/dz) on the interface group
   }
   const double w_plunger =
       plunger_ ? (plunger_->displacement(time_ + dt) - plunger_->displacement(time_)) / dt : 0.0;
-  const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed) continue;
     if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
+    // A prescribed wall's acceleration enters the pressure its dummies show to the fluid
+    // (ppe.hpp). Not the interface's: its acceleration comes from the pressure itself, and
+    // feeding it back explicitly (an added-mass loop with gain near 1) makes the run unstable.
+    s.acceleration[i] = s.group[i] == geometry::kInterfaceGroup
+                            ? Vec2{0.0, 0.0}
+                            : (s.velocity[i] - s.acceleration[i]) / dt;
     s.position[i] += s.velocity[i] * dt;
   }
 }
