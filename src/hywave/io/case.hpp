@@ -28,8 +28,8 @@ struct MpsParameters {
   /// "minimum" (K&O 1996 eq. 13) or "corrected_minimum" (eq. 13 with the Khayyer & Gotoh 2011
   /// corrective matrix). "symmetric" is the default for still water and violent flow (still tank
   /// within about 0.5 l0, dissipative dam break); for propagating waves "corrected_minimum" is
-  /// far better (plunger waves in a 0.15 m channel: wavelength +3%, against +19% symmetric and
-  /// +4% minimum) but it does not dissipate energy, so the channel examples choose it.
+  /// far better (plunger waves in a 0.15 m channel: wavelength +2.9%, against +19% symmetric
+  /// and +4% minimum) but it does not dissipate energy, so the channel examples choose it.
   std::string pressure_gradient = "symmetric";
   /// Particle shifting after each step: "none" or "fickian" (Lind et al. 2012 JCP 231 eq. 9-11,
   /// in the MPS form of Khayyer et al. 2017: dr = -D grad C, normal part removed near the free
