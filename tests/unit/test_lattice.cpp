@@ -84,3 +84,49 @@ TEST(Lattice, TinyBlockIsRejectedWithItsLine) {
     EXPECT_EQ(e.line(), 6);
   }
 }
+
+TEST(Lattice, HybridChannelHasAnInterfaceRowAndAWedge) {
+  const Case c = load_case_from_string(
+      "spacing: 0.01\n"
+      "time: {end: 0.1}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.5, wall_height: 0.1}}\n"
+      "hybrid: true\n"
+      "interface: {depth: 0.15}\n"
+      "wavemaker: {period: 1.0, amplitude: 0.02, draft: 0.08, width: 0.3, top: 0.1}\n",
+      "channel.yaml");
+  const ParticleSet s = geometry::generate_particles(c);
+  std::size_t interface_row = 0, interface_dummies = 0, wedge = 0, fluid = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec2 r = s.position[i];
+    if (s.group[i] == geometry::kInterfaceGroup) {
+      EXPECT_TRUE(r.x > 0.0 && r.x < 2.0 && r.z < -0.15);
+      if (s.kind[i] == Kind::Wall) {
+        ++interface_row;
+        EXPECT_NEAR(r.z, -0.155, 1e-12);
+      } else {
+        ++interface_dummies;
+      }
+    }
+    if (s.group[i] == geometry::kWaveMakerGroup) ++wedge;
+    if (s.kind[i] == Kind::Fluid) {
+      ++fluid;
+      EXPECT_GT(r.z, -0.15);  // particles only above the interface
+      // none inside the wedge: above the line from the apex (0, -0.08) to (0.3, 0.1)
+      EXPECT_FALSE(r.x < 0.3 && r.z > -0.08 + 0.6 * r.x + 1e-9) << r.x << " " << r.z;
+    }
+  }
+  EXPECT_EQ(interface_row, 200u);  // one per spacing along the 2 m interface
+  EXPECT_EQ(interface_dummies, 200u * 4u);  // the remaining layers below it
+  EXPECT_GT(wedge, 30u);
+  // 15 rows of 200 above the interface, less what the wedge displaces below z = 0: a triangle
+  // 0.08 m deep and 0.133 m wide, 0.0053 m^2, about 53 lattice points.
+  EXPECT_LT(fluid, 3000u);
+  EXPECT_GT(fluid, 3000u - 80u);
+
+  // The same case without the hybrid: particles to the bottom and no interface group.
+  Case pure = c;
+  pure.hybrid = false;
+  const ParticleSet p = geometry::generate_particles(pure);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NE(p.group[i], geometry::kInterfaceGroup);
+  EXPECT_GT(p.count(Kind::Fluid), 200u * 50u - 80u);
+}
