@@ -494,6 +494,8 @@ def validate_channel(r, figdir):
         sets = {"spacing": cfg["spacing"], "wavemaker.period": T, "geometry.channel.depth": h,
                 "interface.depth": d, "geometry.channel.length": length,
                 "gauges.to": round(length - 0.1, 2)}
+        if d - 0.055 < 0.08:  # keep the wedge's lowest point (draft + 2.5 cm) 3 cm above z = -d
+            sets["wavemaker.draft"] = round(d - 0.055, 3)
         jobs.append((f"sweep_T{T}_h{h}_d{d}", "examples/channel_T1.0_h0.5.yaml", cfg["sweep_end"],
                      sets))
     if cfg["pure_mps"]:

@@ -332,9 +332,8 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
     const double deepest = c.wavemaker.draft + c.wavemaker.amplitude;
     const double floor = c.hybrid ? c.interface.depth : c.channel.depth;
     if (deepest >= floor - c.spacing)
-      root.fail("wavemaker", fmt::format("the wedge reaches z = -{} m at its lowest, too close to "
-                                         "z = -{} m", format_number(deepest),
-                                         format_number(floor)));
+      root.fail("wavemaker", fmt::format("the wedge reaches z = -{:.4g} m at its lowest, too close "
+                                         "to z = -{:.4g} m", deepest, floor));
     if (c.wavemaker.width >= c.channel.length / 2)
       root.fail("wavemaker", "the wedge is wider than half the channel");
   }

@@ -80,7 +80,6 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
   const double re2 = ref.re_n * ref.re_n;
   const auto& p = s.pressure;
   const bool corrected = gradient_model == "corrected_minimum";
-  const bool ref_min = true;
   const bool symmetric = gradient_model == "symmetric";
   auto carries_pressure = [&](std::size_t j) { return s.kind[j] != Kind::Dummy; };
   // Neighbourhood minimum P^_i of K&O 1996 eq. (13), for every particle that carries pressure.
@@ -104,7 +103,7 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
       return p[i] + rho_g * (s.position[i].z - s.position[j].z) -
              density * dot(s.acceleration[j], s.position[j] - s.position[i]);
     };
-    const double p_ref = ref_min ? p_min[i] : p[i];
+    const double p_ref = p_min[i];
     if (symmetric) {
       // Pairwise antisymmetric form (P_i + P_j): the MPS analogue of the momentum-conserving
       // SPH pressure gradient (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, eq. 3.3, equal

@@ -174,14 +174,27 @@ std::size_t MpsSimulation::remove_lost_particles() {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 r = s.position[i];
     const bool bad = !is_finite(r) || !is_finite(s.velocity[i]);
+    const bool outside = r.x < domain_.x_min || r.x > domain_.x_max || r.z < domain_.z_min ||
+                         r.z > domain_.z_max;
     if (s.kind[i] != Kind::Fluid) {
       if (bad)
         throw SimulationError(fmt::format("{} particle {} has a non-finite state at t = {:.6g} s",
                                           kind_name(s.kind[i]), s.id[i], time_));
+      // A moving solid (interface row, wave maker) far outside the domain (beyond the domain's
+      // own size) means its motion has gone unstable; say so rather than let the neighbour
+      // grid grow without bound.
+      const double wx = domain_.x_max - domain_.x_min, wz = domain_.z_max - domain_.z_min;
+      const bool far = r.x < domain_.x_min - wx || r.x > domain_.x_max + wx ||
+                       r.z < domain_.z_min - wz || r.z > domain_.z_max + wz;
+      if (far)
+        throw SimulationError(fmt::format(
+            "{} particle {} of a moving {} left the domain at t = {:.6g} s: it is at (x, z) = "
+            "({:.4g}, {:.4g}) m; the {} is unstable",
+            kind_name(s.kind[i]), s.id[i],
+            s.group[i] == geometry::kInterfaceGroup ? "MPS/BEM interface" : "wave maker", time_,
+            r.x, r.z, s.group[i] == geometry::kInterfaceGroup ? "coupling" : "wave maker motion"));
       continue;
     }
-    const bool outside = r.x < domain_.x_min || r.x > domain_.x_max || r.z < domain_.z_min ||
-                         r.z > domain_.z_max;
     if (bad || outside) {
       lost_flag_[i] = 1;
       if (first == n) first = i;
