@@ -183,6 +183,15 @@ def run_info_lines(label, outdir, s, cmd):
 
 
 # ---------------------------------------------------------------------------------------------
+def save_figure(fig, figdir, name, alt, dpi=120):
+    """Write fig to docs/figures/<name>, close it, and return the report lines that show it."""
+    fn = os.path.join(figdir, name)
+    fig.tight_layout()
+    fig.savefig(fn, dpi=dpi)
+    plt.close(fig)
+    return [f"![{alt}](figures/{name})", ""]
+
+
 def validate_hydrostatic(r, figdir):
     cfg = SETTINGS[r.mode]["hydrostatic"]
     end = r.args.end_time if r.args.end_time else cfg["end"]
@@ -283,11 +292,7 @@ def validate_hydrostatic(r, figdir):
     ax2.set_ylim(min(lo, p_ref) - 0.1 * p_ref, max(hi, p_ref) + 0.1 * p_ref)
     ax2.legend(fontsize=8)
     ax2.grid(alpha=0.3)
-    fig.tight_layout()
-    fn = os.path.join(figdir, "hydrostatic.png")
-    fig.savefig(fn, dpi=120)
-    plt.close(fig)
-    lines += [f"![hydrostatic](figures/{os.path.basename(fn)})", ""]
+    lines += save_figure(fig, figdir, "hydrostatic.png", "hydrostatic")
     return lines
 
 
@@ -417,11 +422,7 @@ def validate_dambreak(r, figdir):
     ax.set_title("Dam break: surge front position")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fn = os.path.join(figdir, "dambreak_front.png")
-    fig.savefig(fn, dpi=120)
-    plt.close(fig)
-    lines += [f"![dam-break front](figures/{os.path.basename(fn)})", ""]
+    lines += save_figure(fig, figdir, "dambreak_front.png", "dam-break front")
 
     # Snapshot at t = 0.2 s (nearest frame) of the primary run, else the finest one available.
     pick = [x for x in runs if x[0] == primary] or runs[-1:]
@@ -605,11 +606,7 @@ def validate_channel(r, figdir):
         ax2.set_title("Velocity potential along the interface (cf. the paper's Fig. 7)")
         ax2.legend(fontsize=8)
         ax2.grid(alpha=0.3)
-        fig.tight_layout()
-        fn = os.path.join(figdir, "channel.png")
-        fig.savefig(fn, dpi=110)
-        plt.close(fig)
-        lines += [f"![channel](figures/{os.path.basename(fn)})", ""]
+        lines += save_figure(fig, figdir, "channel.png", "channel", dpi=110)
     return lines
 
 

@@ -64,10 +64,26 @@ double BoundaryMesh::max_length() const {
   return m;
 }
 
+namespace {
+/// Points a = p_0 < ... < p_n = b whose spacings are proportional to the weights w (sum w = sum).
+std::vector<double> points_from_weights(double a, double b, const std::vector<double>& w,
+                                        double sum) {
+  const std::size_t n = w.size();
+  std::vector<double> p(n + 1);
+  p[0] = a;
+  double acc = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    acc += w[i];
+    p[i + 1] = a + (b - a) * (acc / sum);
+  }
+  p[n] = b;
+  return p;
+}
+}  // namespace
+
 std::vector<double> geometric_points(double a, double b, int n, double ratio) {
   if (n < 1) throw std::invalid_argument("bem::geometric_points: n < 1");
   if (!(ratio > 0.0)) throw std::invalid_argument("bem::geometric_points: ratio <= 0");
-  std::vector<double> p(n + 1);
   // spacing_i = s0 * g^i, g = ratio^(1/(n-1)).
   const double g = n > 1 ? std::pow(ratio, 1.0 / (n - 1)) : 1.0;
   std::vector<double> w(n);
@@ -76,14 +92,7 @@ std::vector<double> geometric_points(double a, double b, int n, double ratio) {
     w[i] = std::pow(g, i);
     sum += w[i];
   }
-  p[0] = a;
-  double acc = 0.0;
-  for (int i = 0; i < n; ++i) {
-    acc += w[i];
-    p[i + 1] = a + (b - a) * (acc / sum);
-  }
-  p[n] = b;
-  return p;
+  return points_from_weights(a, b, w, sum);
 }
 
 std::vector<double> symmetric_graded_points(double a, double b, int n, double ratio) {
@@ -98,15 +107,7 @@ std::vector<double> symmetric_graded_points(double a, double b, int n, double ra
     w[i] = std::pow(g, std::min(i, n - 1 - i));
     sum += w[i];
   }
-  std::vector<double> p(n + 1);
-  p[0] = a;
-  double acc = 0.0;
-  for (int i = 0; i < n; ++i) {
-    acc += w[i];
-    p[i + 1] = a + (b - a) * (acc / sum);
-  }
-  p[n] = b;
-  return p;
+  return points_from_weights(a, b, w, sum);
 }
 
 BoundaryMesh rectangular_lower_region(double lx, double h, double d, int n_interface,
