@@ -147,7 +147,7 @@ TEST(CaseLoader, DefaultsFilledIn) {
   EXPECT_EQ(c.mps.surface_threshold, 0.97);
   EXPECT_EQ(c.mps.collision_distance, 0.5);
   EXPECT_EQ(c.mps.collision_restitution, 0.2);
-  EXPECT_EQ(c.pressure.solver, "cg_jacobi");
+  EXPECT_EQ(c.pressure.solver, "auto");
   EXPECT_EQ(c.pressure.tolerance, 1e-8);
   EXPECT_EQ(c.pressure.max_iterations, 2000);
   EXPECT_EQ(c.pressure.relaxation, 0.05);
@@ -261,7 +261,7 @@ TEST(CaseLoaderErrors, BadEnum) {
   expect_error(edited("  negative: allow", "  negative: zero"),
                {"case.yaml", 7, "pressure.negative", "expected one of: clamp, allow"});
   expect_error(edited("  negative: allow", "  solver: magic"),
-               {"case.yaml", 7, "pressure.solver", "expected one of: cg_jacobi"});
+               {"case.yaml", 7, "pressure.solver", "expected one of: auto, bicgstab_jacobi, cg_jacobi"});
   expect_error(edited("kind: front}", "kind: speed}"),
                {"case.yaml", 23, "probes[2].kind", "expected one of: pressure, elevation, front"});
 }
@@ -464,7 +464,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 75u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 79u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {

@@ -21,24 +21,37 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-double lagrange_cubic(std::span<const double> x, std::span<const double> f, double xq) {
+int lagrange_cubic_weights(std::span<const double> x, double xq, double w[4]) {
   const int n = static_cast<int>(x.size());
-  if (n == 0) return 0.0;
-  if (n == 1) return f[0];
+  if (n <= 1) {
+    w[0] = 1.0;
+    return 0;
+  }
   // Interval j with x[j] <= xq < x[j+1] (clamped), stencil j-1 .. j+2 shifted inside [0, n).
   const auto it = std::upper_bound(x.begin(), x.end(), xq);
   int j = static_cast<int>(it - x.begin()) - 1;
   j = std::clamp(j, 0, n - 2);
   const int m = std::min(n, 4);
-  int first = std::clamp(j - 1, 0, n - m);
-  double result = 0.0;
+  const int first = std::clamp(j - 1, 0, n - m);
+  for (int a = 0; a < 4; ++a) w[a] = 0.0;
   for (int a = first; a < first + m; ++a) {
-    double w = 1.0;
+    double v = 1.0;
     for (int b = first; b < first + m; ++b) {
-      if (b != a) w *= (xq - x[b]) / (x[a] - x[b]);
+      if (b != a) v *= (xq - x[b]) / (x[a] - x[b]);
     }
-    result += w * f[a];
+    w[a - first] = v;
   }
+  return first;
+}
+
+double lagrange_cubic(std::span<const double> x, std::span<const double> f, double xq) {
+  const int n = static_cast<int>(x.size());
+  if (n == 0) return 0.0;
+  double w[4];
+  const int first = lagrange_cubic_weights(x, xq, w);
+  const int m = std::min(n, 4);
+  double result = 0.0;
+  for (int a = 0; a < m; ++a) result += w[a] * f[first + a];
   return result;
 }
 
@@ -277,6 +290,32 @@ void LowerRegionSolver::back_substitute() {
     }
   }
   compute_interface_velocity();
+}
+
+const Eigen::MatrixXd& LowerRegionSolver::interface_flux_operator() {
+  if (flux_operator_.size() == 0) {
+    // Columns of M^-1 B for the interface data, restricted to the interface-flux unknowns.
+    const int ni = n_interface();
+    const Eigen::MatrixXd rhs = rhs_operator_.leftCols(ni);
+    flux_operator_ = lu_.solve(rhs).topRows(ni);
+  }
+  return flux_operator_;
+}
+
+void LowerRegionSolver::interface_velocity_response(const Eigen::VectorXd& dphi,
+                                                    Eigen::VectorXd& du, Eigen::VectorXd& dw) {
+  const int ni = n_interface();
+  const Eigen::MatrixXd& q = interface_flux_operator();
+  dw.resize(ni);
+  du.resize(ni);
+  dw.noalias() = q * dphi;
+  const int m = std::min(ni, 3);
+  for (int c = 0; c < ni; ++c) {
+    const int f = du_first_(c);
+    double u = 0.0;
+    for (int a = 0; a < m; ++a) u += du_weights_(c, a) * dphi(f + a);
+    du(c) = u;
+  }
 }
 
 void LowerRegionSolver::compute_interface_velocity() {

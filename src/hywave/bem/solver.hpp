@@ -95,6 +95,13 @@ class LowerRegionSolver {
   /// corner nodes), w = dphi/dz = q (outward normal of the lower region at the interface is +z).
   const Eigen::VectorXd& interface_u() const { return u_nodes_; }
   const Eigen::VectorXd& interface_w() const { return w_nodes_; }
+  /// The interface flux as a linear map of the interface potential with the walls still
+  /// (q_I = Q phi_I; ni x ni), built on first use from the factorization and kept.
+  const Eigen::MatrixXd& interface_flux_operator();
+  /// Change of the nodal interface velocity (du = d(dphi)/dx, dw = Q dphi) for a change dphi of
+  /// the interface potential, walls still; does not touch the state of the last solve().
+  void interface_velocity_response(const Eigen::VectorXd& dphi, Eigen::VectorXd& du,
+                                   Eigen::VectorXd& dw);
   /// (u, w) at an arbitrary x on the interface: cubic Lagrange interpolation of the nodal values
   /// (4 nearest nodes). x outside the interface span is clamped to it.
   Vec2 interface_velocity_at(double x) const;
@@ -131,6 +138,7 @@ class LowerRegionSolver {
   double x_min_ = 0.0, x_max_ = 0.0, region_size_ = 1.0;
 
   Eigen::MatrixXd rhs_operator_;  // B
+  Eigen::MatrixXd flux_operator_;  // Q, lazily
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double assembly_s_ = 0.0, factorization_s_ = 0.0, rcond_ = 0.0;
 
@@ -146,5 +154,8 @@ class LowerRegionSolver {
 /// Cubic Lagrange interpolation of values f at increasing nodes x (size >= 1; fewer than 4 nodes
 /// lower the degree) evaluated at xq, using the 4 nodes around xq (end stencils extrapolate).
 double lagrange_cubic(std::span<const double> x, std::span<const double> f, double xq);
+/// The weights of that interpolation: value = sum_a w[a] f[first + a] for a < min(n, 4); returns
+/// first (w[a] = 0 beyond the stencil).
+int lagrange_cubic_weights(std::span<const double> x, double xq, double w[4]);
 
 }  // namespace hywave::bem

@@ -6,6 +6,7 @@
 
 #include "hywave/bem/mesh.hpp"
 #include "hywave/geometry/lattice.hpp"
+#include "hywave/mps/kernel.hpp"
 
 namespace hywave::coupling {
 
@@ -68,7 +69,8 @@ void binomial(std::span<const double> in, int width, std::span<double> out) {
 }
 
 HybridInterface::HybridInterface(const Case& c)
-    : density_(c.fluid.density),
+    : implicit_(c.interface.coupling == "implicit"),
+      density_(c.fluid.density),
       gravity_(c.gravity),
       smoothing_(c.interface.smoothing),
       width_(c.interface.smoothing_width) {
@@ -85,49 +87,182 @@ HybridInterface::HybridInterface(const Case& c)
   const auto& xi = bem_->interface_x();
   node_x_.assign(xi.data(), xi.data() + xi.size());
   const std::size_t nn = node_x_.size();
-  rate_raw_.assign(nn, 0.0);
-  rate_.assign(nn, 0.0);
   phi_.assign(nn, 0.0);
+  nodal_raw_.assign(nn, 0.0);
+  nodal_.assign(nn, 0.0);
   phi_eigen_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nn));
+  dphi_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nn));
   bem_->solve(phi_eigen_);
+  if (implicit_) bem_->interface_flux_operator();  // built once, with the factorization
 }
 
-void HybridInterface::advance_potential(const ParticleSet& s, double dt) {
+void HybridInterface::build_layout(const ParticleSet& s) {
+  const std::size_t n = s.size();
+  row_particles_.clear();
+  group_particles_.clear();
+  group_slot_.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] == Kind::Fluid || s.group[i] != geometry::kInterfaceGroup) continue;
+    group_slot_[i] = static_cast<std::int32_t>(group_particles_.size());
+    group_particles_.push_back(static_cast<std::uint32_t>(i));
+    if (s.kind[i] == Kind::Wall) row_particles_.push_back(static_cast<std::uint32_t>(i));
+  }
+  std::sort(row_particles_.begin(), row_particles_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return s.position[a].x < s.position[b].x || (s.position[a].x == s.position[b].x && a < b);
+  });
+  row_x_.resize(row_particles_.size());
+  row_rate_.resize(row_particles_.size());
+  for (std::size_t k = 0; k < row_particles_.size(); ++k) row_x_[k] = s.position[row_particles_[k]].x;
+  const std::size_t nn = node_x_.size();
+  node_first_.resize(nn);
+  node_w_.resize(nn);
+  for (std::size_t m = 0; m < nn; ++m)
+    node_first_[m] = bem::lagrange_cubic_weights(row_x_, node_x_[m], node_w_[m].data());
+  const std::size_t ng = group_particles_.size();
+  group_first_.resize(ng);
+  group_w_.resize(ng);
+  group_v_.resize(ng);
+  group_v_old_.resize(ng);
+  const double x_lo = node_x_.front(), x_hi = node_x_.back();
+  for (std::size_t g = 0; g < ng; ++g) {
+    const double x = std::clamp(s.position[group_particles_[g]].x, x_lo, x_hi);
+    group_first_[g] = bem::lagrange_cubic_weights(node_x_, x, group_w_[g].data());
+  }
+}
+
+void HybridInterface::to_nodes(std::span<const double> row_values,
+                               std::vector<double>& nodal) const {
+  const std::size_t nn = node_x_.size();
+  const int m = static_cast<int>(std::min<std::size_t>(row_values.size(), 4));
+  for (std::size_t k = 0; k < nn; ++k) {
+    double v = 0.0;
+    for (int a = 0; a < m; ++a) v += node_w_[k][a] * row_values[node_first_[k] + a];
+    nodal_raw_[k] = v;
+  }
+  if (smoothing_ == "running_average") running_average(nodal_raw_, width_, nodal);
+  else if (smoothing_ == "savitzky_golay") savitzky_golay(nodal_raw_, width_, nodal);
+  else if (smoothing_ == "binomial") binomial(nodal_raw_, width_, nodal);
+  else nodal = nodal_raw_;
+}
+
+void HybridInterface::rates(const ParticleSet& s) {
+  for (std::size_t k = 0; k < row_particles_.size(); ++k) {
+    const std::uint32_t i = row_particles_[k];
+    row_rate_[k] = -s.pressure[i] / density_ - gravity_ * s.position[i].z;  // eq. (4)
+  }
+}
+
+void HybridInterface::solve_velocities(double dt) {
   const auto t0 = std::chrono::steady_clock::now();
-  samples_.clear();
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == Kind::Wall && s.group[i] == geometry::kInterfaceGroup)
-      samples_.push_back(
-          {s.position[i].x, -s.pressure[i] / density_ - gravity_ * s.position[i].z});  // eq. (4)
-  std::sort(samples_.begin(), samples_.end());
-  sx_.resize(samples_.size());
-  sf_.resize(samples_.size());
-  for (std::size_t k = 0; k < samples_.size(); ++k) {
-    sx_[k] = samples_[k].first;
-    sf_[k] = samples_[k].second;
-  }
-  for (std::size_t n = 0; n < node_x_.size(); ++n)
-    rate_raw_[n] = bem::lagrange_cubic(sx_, sf_, node_x_[n]);
-  if (smoothing_ == "running_average") running_average(rate_raw_, width_, rate_);
-  else if (smoothing_ == "savitzky_golay") savitzky_golay(rate_raw_, width_, rate_);
-  else if (smoothing_ == "binomial") binomial(rate_raw_, width_, rate_);
-  else rate_ = rate_raw_;
-  for (std::size_t n = 0; n < node_x_.size(); ++n) {
-    phi_[n] += dt * rate_[n];
-    phi_eigen_[static_cast<Eigen::Index>(n)] = phi_[n];
-  }
+  to_nodes(row_rate_, nodal_);
+  for (std::size_t k = 0; k < node_x_.size(); ++k)
+    phi_eigen_[static_cast<Eigen::Index>(k)] = phi_[k] + dt * nodal_[k];
   exchange_s_ += seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   bem_->solve(phi_eigen_);  // back-substitution only
   solve_s_ += seconds_since(t1);
+  const auto& un = bem_->interface_u();
+  const auto& wn = bem_->interface_w();
+  const int m = static_cast<int>(std::min<std::size_t>(node_x_.size(), 4));
+  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
+    Vec2 v{0.0, 0.0};
+    for (int a = 0; a < m; ++a) {
+      const Eigen::Index k = group_first_[g] + a;
+      v += Vec2{un[k], wn[k]} * group_w_[g][a];
+    }
+    group_v_[g] = v;
+  }
 }
 
-void HybridInterface::set_velocities(ParticleSet& s) const {
-  const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.kind[i] != Kind::Fluid && s.group[i] == geometry::kInterfaceGroup)
-      s.velocity[i] = bem_->interface_velocity_at(s.position[i].x);
+void HybridInterface::begin_step(ParticleSet& s, double dt) {
+  build_layout(s);
+  rates(s);
+  solve_velocities(dt);
+  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
+    const std::uint32_t i = group_particles_[g];
+    group_v_old_[g] = s.velocity[i];
+    s.velocity[i] = group_v_[g];
+  }
+  if (!implicit_)  // explicit: the step's potential is final
+    for (std::size_t k = 0; k < node_x_.size(); ++k) phi_[k] = phi_eigen_[static_cast<Eigen::Index>(k)];
+}
+
+void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList& nl,
+                                       const pressure::PpeSystem& sys, double re_n,
+                                       double div_coef, double nd_coef, double dt) {
+  dt_ = dt;
+  row_ppe_of_row_particle_.resize(row_particles_.size());
+  for (std::size_t k = 0; k < row_particles_.size(); ++k)
+    row_ppe_of_row_particle_[k] = sys.row_of[row_particles_[k]];
+  coupled_rows_.clear();
+  coupled_start_.assign(1, 0);
+  coupled_entries_.clear();
+  const double re2 = re_n * re_n;
+  const auto& pos = s.position;
+  for (std::size_t r = 0; r < sys.particle_of.size(); ++r) {
+    const std::uint32_t i = sys.particle_of[r];
+    const bool in_group = group_slot_[i] >= 0;
+    Vec2 self{0.0, 0.0};
+    const std::size_t before = coupled_entries_.size();
+    for (std::uint32_t j : nl.of(i)) {
+      const Vec2 d = pos[j] - pos[i];
+      const double r2 = norm2(d);
+      if (r2 >= re2) continue;
+      if (!in_group && group_slot_[j] < 0) continue;
+      const double rr = std::sqrt(r2);
+      // d(source_i)/d(v_j): divergence part w/r^2 r_ij and number-density part dt w'(r) r_ij/r
+      // (n*_i moves with the positions r* + dt v), with w'(r) = -re/r^2.
+      const Vec2 g = d * (div_coef * mps::weight(rr, re_n) / r2 + nd_coef * dt * (-re_n / r2) / rr);
+      if (group_slot_[j] >= 0) coupled_entries_.push_back({group_slot_[j], g});
+      if (in_group) self -= g;
+    }
+    if (in_group) coupled_entries_.push_back({group_slot_[i], self});
+    if (coupled_entries_.size() != before) {
+      coupled_rows_.push_back(static_cast<std::uint32_t>(r));
+      coupled_start_.push_back(static_cast<std::uint32_t>(coupled_entries_.size()));
+    }
+  }
+  x_rate_.resize(row_particles_.size());
+  dv_.resize(group_particles_.size());
+}
+
+void HybridInterface::apply_implicit(std::span<const double> x, std::span<double> y) const {
+  // R x: the change of the group's velocity for a pressure change x at the row's particles.
+  for (std::size_t k = 0; k < row_particles_.size(); ++k) {
+    const std::int32_t r = row_ppe_of_row_particle_[k];
+    x_rate_[k] = r >= 0 ? -x[r] / density_ : 0.0;
+  }
+  to_nodes(x_rate_, nodal_);
+  for (std::size_t k = 0; k < node_x_.size(); ++k) dphi_[static_cast<Eigen::Index>(k)] = dt_ * nodal_[k];
+  bem_->interface_velocity_response(dphi_, du_, dw_);
+  const int m = static_cast<int>(std::min<std::size_t>(node_x_.size(), 4));
+  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
+    Vec2 v{0.0, 0.0};
+    for (int a = 0; a < m; ++a) {
+      const Eigen::Index k = group_first_[g] + a;
+      v += Vec2{du_[k], dw_[k]} * group_w_[g][a];
+    }
+    dv_[g] = v;
+  }
+  // -C x: the PPE equation is A P = b(v_ref) + C (P - P^n).
+  for (std::size_t c = 0; c < coupled_rows_.size(); ++c) {
+    double sum = 0.0;
+    for (std::uint32_t e = coupled_start_[c]; e < coupled_start_[c + 1]; ++e)
+      sum += dot(coupled_entries_[e].second, dv_[coupled_entries_[e].first]);
+    y[coupled_rows_[c]] -= sum;
+  }
+}
+
+void HybridInterface::finish_step(ParticleSet& s, double dt) {
+  if (!implicit_) return;
+  rates(s);
+  solve_velocities(dt);
+  for (std::size_t k = 0; k < node_x_.size(); ++k) phi_[k] = phi_eigen_[static_cast<Eigen::Index>(k)];
+  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
+    const std::uint32_t i = group_particles_[g];
+    s.position[i] += (group_v_[g] - group_v_old_[g]) * dt;  // r^n + dt v^{n+1}
+    s.velocity[i] = group_v_[g];
+  }
 }
 
 }  // namespace hywave::coupling

@@ -51,7 +51,20 @@ std::vector<FluidBlock> fluid_blocks(const Case& c) {
   const double lx = c.channel.length;
   const double bottom = c.hybrid ? -c.interface.depth : -c.channel.depth;
   FluidBlock b;
-  b.polygon = {{0.0, bottom}, {lx, bottom}, {lx, 0.0}, {0.0, 0.0}};
+  b.polygon = {{0.0, bottom}, {lx, bottom}};
+  const double a = c.channel.standing_amplitude;
+  if (a > 0.0) {
+    // Surface z = a cos(m pi x / Lx), sampled finely enough that the lattice sees the curve.
+    const double k = c.channel.standing_mode * M_PI / lx;
+    const int n = std::max(8, static_cast<int>(std::ceil(4.0 * lx / c.spacing)));
+    for (int i = n; i >= 0; --i) {
+      const double x = lx * i / n;
+      b.polygon.push_back({x, a * std::cos(k * x)});
+    }
+  } else {
+    b.polygon.push_back({lx, 0.0});
+    b.polygon.push_back({0.0, 0.0});
+  }
   return {b};
 }
 

@@ -40,7 +40,7 @@ struct MpsParameters {
 
 /// Pressure Poisson equation and its solver.
 struct PressureParameters {
-  std::string solver = "cg_jacobi";  ///< name in the pressure-solver registry
+  std::string solver = "auto";  ///< name in the pressure-solver registry
   double tolerance = 1.0e-8;         ///< relative residual ||r||/||b|| at which the solve stops [-]
   int max_iterations = 2000;         ///< solve fails beyond this many iterations [-]
   /// Source term of the PPE: "number_density" (Koshizuka et al. 1998) or "mixed" (velocity
@@ -91,6 +91,10 @@ struct ChannelSpec {
   double length = 0.0;       ///< Lx [m]
   double depth = 0.0;        ///< h: bottom at z = -h [m]
   double wall_height = 0.2;  ///< end walls rise to this z above the calm level [m]
+  /// Initial standing wave (sloshing): free surface z = a cos(m pi x / Lx) at t = 0, water at
+  /// rest. A linear standing-wave mode of the closed tank, so its period checks the dispersion.
+  double standing_amplitude = 0.0;  ///< a [m]
+  int standing_mode = 1;            ///< m, number of half wavelengths in the tank
 };
 
 /// The MPS/BEM interface of a hybrid run (seed paper, Fig. 3 and eq. 4).
@@ -101,6 +105,9 @@ struct InterfaceSpec {
   /// paper's), "savitzky_golay" (quadratic) or "none".
   std::string smoothing = "binomial";
   int smoothing_width = 5;  ///< nodes in the filter window (odd) [-]
+  /// "implicit": the interface velocity at t + dt is solved together with the pressure
+  /// (coupling/interface.hpp); "explicit": from the previous step's pressure, as in the paper.
+  std::string coupling = "implicit";
 };
 
 /// Triangular plunger wave maker at the left end, oscillating vertically (seed paper, Fig. 4):

@@ -243,13 +243,21 @@ void read_channel(MapReader& r, ChannelSpec& ch) {
   ch.length = r.required_number("length", greater_than(0.0));
   ch.depth = r.required_number("depth", greater_than(0.0));
   ch.wall_height = r.number("wall_height", ch.wall_height, greater_than(0.0));
+  if (auto sw = r.map("standing_wave")) {
+    ch.standing_amplitude = sw->required_number("amplitude", at_least(0.0));
+    ch.standing_mode = sw->integer("mode", ch.standing_mode, 1);
+    sw->finish();
+  }
   r.finish();
+  if (!r.dry_run() && ch.standing_amplitude >= ch.wall_height)
+    r.fail("standing_wave", "the initial wave crest must stay below the end walls' top");
 }
 
 void read_interface(MapReader& r, InterfaceSpec& in) {
   in.depth = r.number("depth", in.depth, greater_than(0.0));
   in.smoothing = r.choice("smoothing", in.smoothing, kSmoothings);
   in.smoothing_width = r.integer("smoothing_width", in.smoothing_width, 1);
+  in.coupling = r.choice("coupling", in.coupling, {"implicit", "explicit"});
   r.finish();
   if (!r.dry_run() && in.smoothing_width % 2 == 0)
     r.fail("smoothing_width", fmt::format("must be odd (got {})", in.smoothing_width));
@@ -325,6 +333,19 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                                       "above the bottom (geometry.channel.depth = {} m)",
                                       format_number(c.interface.depth),
                                       format_number(c.channel.depth)));
+  }
+  if (!root.dry_run() && c.hybrid && c.interface.coupling == "implicit" &&
+      c.pressure.solver == "cg_jacobi")
+    root.fail("pressure", "pressure.solver cg_jacobi needs a symmetric matrix, which the implicit "
+                          "MPS/BEM coupling (interface.coupling = implicit) does not give; use "
+                          "auto or bicgstab_jacobi");
+  if (!root.dry_run() && c.channel.enabled) {
+    const double bottom = c.hybrid ? c.interface.depth : c.channel.depth;
+    if (c.channel.standing_amplitude > 0.5 * bottom)
+      root.fail("geometry", fmt::format("geometry.channel.standing_wave.amplitude ({} m) must be "
+                                        "at most half the depth of the particle region ({} m)",
+                                        format_number(c.channel.standing_amplitude),
+                                        format_number(bottom)));
   }
   if (auto r = root.map("wavemaker")) read_wavemaker(*r, c.wavemaker);
   if (!root.dry_run() && c.wavemaker.enabled) {
@@ -548,6 +569,12 @@ std::string resolved_case_yaml(const Case& c) {
     emit_number(out, "length", c.channel.length);
     emit_number(out, "depth", c.channel.depth);
     emit_number(out, "wall_height", c.channel.wall_height);
+    if (c.channel.standing_amplitude > 0.0) {
+      out << YAML::Key << "standing_wave" << YAML::Value << YAML::BeginMap;
+      emit_number(out, "amplitude", c.channel.standing_amplitude);
+      out << YAML::Key << "mode" << YAML::Value << c.channel.standing_mode;
+      out << YAML::EndMap;
+    }
     out << YAML::EndMap;
   }
   out << YAML::Key << "fluid" << YAML::Value << YAML::BeginSeq;
@@ -598,6 +625,7 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "depth", c.interface.depth);
   emit_name(out, "smoothing", c.interface.smoothing);
   out << YAML::Key << "smoothing_width" << YAML::Value << c.interface.smoothing_width;
+  emit_name(out, "coupling", c.interface.coupling);
   out << YAML::EndMap;
   if (c.wavemaker.enabled) {
     out << YAML::Key << "wavemaker" << YAML::Value << YAML::BeginMap;

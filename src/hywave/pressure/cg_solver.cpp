@@ -15,16 +15,17 @@ class JacobiCg final : public PressureSolver {
   JacobiCg(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
   std::string name() const override { return "cg_jacobi"; }
 
-  SolveInfo solve(const CsrMatrix& a, std::span<const double> b, std::span<double> x) override {
-    const std::size_t n = a.rows;
+  SolveInfo solve(const LinearOperator& a, std::span<const double> b,
+                  std::span<double> x) override {
+    if (!a.symmetric())
+      throw std::invalid_argument(
+          "pressure solver cg_jacobi needs a symmetric matrix; the implicit MPS/BEM coupling "
+          "makes it unsymmetric: use pressure.solver auto or bicgstab_jacobi");
+    const std::size_t n = a.rows();
     r_.resize(n), z_.resize(n), p_.resize(n), q_.resize(n), inv_diag_.resize(n);
+    a.diagonal(inv_diag_);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      double d = 0.0;
-      for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-        if (a.col[k] == i) d = a.val[k];
-      inv_diag_[i] = d > 0 ? 1.0 / d : 1.0;
-    }
+    for (std::size_t i = 0; i < n; ++i) inv_diag_[i] = inv_diag_[i] > 0 ? 1.0 / inv_diag_[i] : 1.0;
     SolveInfo info;
     const double bnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return b[i] * b[i]; }));
     if (n == 0 || bnorm == 0.0) {

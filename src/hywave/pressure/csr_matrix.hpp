@@ -14,6 +14,8 @@ struct CsrMatrix {
 
   /// y = A x, parallel over rows.
   void multiply(std::span<const double> x, std::span<double> y) const;
+  /// d_r = A_rr (0 where the row stores no diagonal entry).
+  void diagonal(std::span<double> d) const;
 };
 
 }  // namespace hywave::pressure

@@ -11,11 +11,30 @@ namespace {
 using Factory = std::function<std::unique_ptr<PressureSolver>(double, int)>;
 const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> r = {
+      {"auto", make_auto_solver},
       {"cg_jacobi", make_jacobi_cg},
+      {"bicgstab_jacobi", make_jacobi_bicgstab},
   };
   return r;
 }
+class AutoSolver final : public PressureSolver {
+ public:
+  AutoSolver(double tol, int max_it)
+      : cg_(make_jacobi_cg(tol, max_it)), bicgstab_(make_jacobi_bicgstab(tol, max_it)) {}
+  std::string name() const override { return "auto"; }
+  SolveInfo solve(const LinearOperator& a, std::span<const double> b,
+                  std::span<double> x) override {
+    return a.symmetric() ? cg_->solve(a, b, x) : bicgstab_->solve(a, b, x);
+  }
+
+ private:
+  std::unique_ptr<PressureSolver> cg_, bicgstab_;
+};
 }  // namespace
+
+std::unique_ptr<PressureSolver> make_auto_solver(double tolerance, int max_iterations) {
+  return std::make_unique<AutoSolver>(tolerance, max_iterations);
+}
 
 std::vector<std::string> pressure_solver_names() {
   std::vector<std::string> names;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hywave/pressure/csr_matrix.hpp"
+#include "hywave/pressure/linear_operator.hpp"
 
 namespace hywave::pressure {
 
@@ -15,11 +15,16 @@ struct SolveInfo {
   bool converged = false;
 };
 
-/// Solves A x = b for a symmetric positive definite A; x holds the initial guess (warm start).
+/// Solves A x = b; x holds the initial guess (warm start). Conjugate gradients need a symmetric
+/// positive definite A; BiCGSTAB takes any non-singular A; "auto" picks by A.symmetric().
 class PressureSolver {
  public:
   virtual ~PressureSolver() = default;
-  virtual SolveInfo solve(const CsrMatrix& a, std::span<const double> b, std::span<double> x) = 0;
+  virtual SolveInfo solve(const LinearOperator& a, std::span<const double> b,
+                          std::span<double> x) = 0;
+  SolveInfo solve(const CsrMatrix& a, std::span<const double> b, std::span<double> x) {
+    return solve(CsrOperator(a), b, x);
+  }
   virtual std::string name() const = 0;
 };
 
@@ -32,5 +37,7 @@ std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& name, do
 
 /// The concrete solvers (one file each).
 std::unique_ptr<PressureSolver> make_jacobi_cg(double tolerance, int max_iterations);
+std::unique_ptr<PressureSolver> make_jacobi_bicgstab(double tolerance, int max_iterations);
+std::unique_ptr<PressureSolver> make_auto_solver(double tolerance, int max_iterations);
 
 }  // namespace hywave::pressure

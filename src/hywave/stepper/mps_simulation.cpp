@@ -91,10 +91,10 @@ void MpsSimulation::move_solids(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (s.kind[i] != Kind::Fluid && s.group[i] != geometry::kFixed) s.acceleration[i] = s.velocity[i];
-  if (interface_) {
-    interface_->advance_potential(s, dt);  // seed eq. (4) and Fig. 3: P -> Phi -> BEM
-    interface_->set_velocities(s);         // (dPhi/dx, dPhi/dz) on the interface group
-  }
+  const bool implicit = interface_ && interface_->implicit();
+  // Explicit coupling: the interface's new velocity from the present pressure (seed eq. 4,
+  // Fig. 3), then it moves with it like any prescribed wall.
+  if (interface_ && !implicit) interface_->begin_step(s, dt);
   const double w_plunger =
       plunger_ ? (plunger_->displacement(time_ + dt) - plunger_->displacement(time_)) / dt : 0.0;
 #pragma omp parallel for schedule(static)
@@ -102,14 +102,37 @@ void MpsSimulation::move_solids(double dt) {
     if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed) continue;
     if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
     // A prescribed wall's acceleration enters the pressure its dummies show to the fluid
-    // (ppe.hpp). Not the interface's: its acceleration comes from the pressure itself, and
-    // feeding it back explicitly (an added-mass loop with gain near 1) makes the run unstable.
+    // (ppe.hpp). Not the interface's: its inertia is the lower region's, which the implicit
+    // coupling puts into the pressure equation itself (and the explicit one leaves out).
     s.acceleration[i] = s.group[i] == geometry::kInterfaceGroup
                             ? Vec2{0.0, 0.0}
                             : (s.velocity[i] - s.acceleration[i]) / dt;
-    s.position[i] += s.velocity[i] * dt;
+    s.position[i] += s.velocity[i] * dt;  // implicit interface: predictor with the old velocity
   }
+  // Implicit coupling: at the predicted positions, the velocity the present pressure gives;
+  // the pressure solve adds the response to the pressure change.
+  if (implicit) interface_->begin_step(s, dt);
 }
+
+namespace {
+/// The PPE matrix plus the implicit interface term (unsymmetric).
+class CoupledPpeOperator final : public pressure::LinearOperator {
+ public:
+  CoupledPpeOperator(const pressure::CsrMatrix& a, const coupling::HybridInterface& c)
+      : a_(a), c_(c) {}
+  std::size_t rows() const override { return a_.rows; }
+  void multiply(std::span<const double> x, std::span<double> y) const override {
+    a_.multiply(x, y);
+    c_.apply_implicit(x, y);
+  }
+  void diagonal(std::span<double> d) const override { a_.diagonal(d); }
+  bool symmetric() const override { return false; }
+
+ private:
+  const pressure::CsrMatrix& a_;
+  const coupling::HybridInterface& c_;
+};
+}  // namespace
 
 StepReport MpsSimulation::advance(double dt) {
   StepReport rep;
@@ -138,7 +161,16 @@ StepReport MpsSimulation::advance(double dt) {
   }
   {
     ScopedTimer t(times_.ppe_solve);
-    const auto info = solver_->solve(ppe_.a, ppe_.b, ppe_.x);  // seed eq. (3)
+    pressure::SolveInfo info;
+    if (interface_ && interface_->implicit()) {
+      // (A - C) P = b - C P^n: the interface velocity responds to the pressure change.
+      const auto src = pressure::source_coefficients(c.pressure, ref_, dt);
+      interface_->prepare_implicit(s, neighbors_, ppe_, ref_.re_n, src.div, src.nd, dt);
+      interface_->apply_implicit(ppe_.x, ppe_.b);  // x holds P^n (warm start)
+      info = solver_->solve(CoupledPpeOperator(ppe_.a, *interface_), ppe_.b, ppe_.x);
+    } else {
+      info = solver_->solve(ppe_.a, ppe_.b, ppe_.x);  // seed eq. (3)
+    }
     rep.ppe_iterations = info.iterations;
     rep.ppe_residual = info.relative_residual;
     rep.ppe_converged = info.converged;
@@ -149,6 +181,10 @@ StepReport MpsSimulation::advance(double dt) {
             "unstable, try a smaller time step (time.cfl or time.dt)",
             time_, steps_ + 1));
     pressure::scatter_pressure(ppe_, c.pressure, s);
+  }
+  if (interface_) {
+    ScopedTimer t(times_.solids);
+    interface_->finish_step(s, dt);  // implicit: Phi and the interface velocity at t + dt
   }
   {
     ScopedTimer t(times_.correction);

@@ -1,0 +1,96 @@
+// Right-preconditioned BiCGSTAB (van der Vorst 1992, Algorithm "Bi-CGSTAB") with the Jacobi
+// preconditioner, for the unsymmetric PPE of an implicitly coupled hybrid run. Work vectors are
+// kept between calls; all reductions are reproducible for a given thread count.
+#include <cmath>
+
+#include "hywave/pressure/solver.hpp"
+#include "hywave/util/parallel.hpp"
+
+namespace hywave::pressure {
+
+namespace {
+
+class JacobiBicgstab final : public PressureSolver {
+ public:
+  JacobiBicgstab(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
+  std::string name() const override { return "bicgstab_jacobi"; }
+
+  SolveInfo solve(const LinearOperator& a, std::span<const double> b,
+                  std::span<double> x) override {
+    const std::size_t n = a.rows();
+    for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_, &inv_diag_}) v->assign(n, 0.0);
+    a.diagonal(inv_diag_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) inv_diag_[i] = inv_diag_[i] > 0 ? 1.0 / inv_diag_[i] : 1.0;
+    SolveInfo info;
+    const auto dot = [n](const std::vector<double>& u, const std::vector<double>& w) {
+      return par::sum(n, [&](std::size_t i) { return u[i] * w[i]; });
+    };
+    const double bnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return b[i] * b[i]; }));
+    if (n == 0 || bnorm == 0.0) {
+      for (std::size_t i = 0; i < n; ++i) x[i] = 0.0;
+      info.converged = true;
+      return info;
+    }
+    a.multiply(x, t_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) r_[i] = r0_[i] = b[i] - t_[i];
+    double rnorm = std::sqrt(dot(r_, r_));
+    double rho = 1.0, alpha = 1.0, omega = 1.0;
+    int it = 0;
+    while (rnorm > tol_ * bnorm && it < max_it_) {
+      const double rho_new = dot(r0_, r_);
+      if (!(std::abs(rho_new) > 0.0)) break;  // breakdown (or NaN)
+      const double beta = (rho_new / rho) * (alpha / omega);
+      rho = rho_new;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        p_[i] = r_[i] + beta * (p_[i] - omega * v_[i]);
+        y_[i] = inv_diag_[i] * p_[i];
+      }
+      a.multiply(y_, v_);
+      const double r0v = dot(r0_, v_);
+      if (!(std::abs(r0v) > 0.0)) break;
+      alpha = rho / r0v;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) s_[i] = r_[i] - alpha * v_[i];
+      const double snorm = std::sqrt(dot(s_, s_));
+      ++it;
+      if (snorm <= tol_ * bnorm) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) x[i] += alpha * y_[i];
+        rnorm = snorm;
+        break;
+      }
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) z_[i] = inv_diag_[i] * s_[i];
+      a.multiply(z_, t_);
+      const double tt = dot(t_, t_);
+      omega = tt > 0.0 ? dot(t_, s_) / tt : 0.0;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        x[i] += alpha * y_[i] + omega * z_[i];
+        r_[i] = s_[i] - omega * t_[i];
+      }
+      rnorm = std::sqrt(dot(r_, r_));
+      if (!(std::abs(omega) > 0.0)) break;
+    }
+    info.iterations = it;
+    info.relative_residual = rnorm / bnorm;
+    info.converged = std::isfinite(rnorm) && rnorm <= tol_ * bnorm;
+    return info;
+  }
+
+ private:
+  double tol_;
+  int max_it_;
+  std::vector<double> r_, r0_, p_, v_, s_, t_, y_, z_, inv_diag_;
+};
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> make_jacobi_bicgstab(double tolerance, int max_iterations) {
+  return std::make_unique<JacobiBicgstab>(tolerance, max_iterations);
+}
+
+}  // namespace hywave::pressure
