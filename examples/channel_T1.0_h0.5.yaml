@@ -15,6 +15,6 @@ time:
 geometry:
   channel: {length: 5.0, depth: 0.5, wall_height: 0.15}
 hybrid: true
-interface: {depth: 0.15, smoothing: binomial, smoothing_width: 5}
+interface: {depth: 0.15, smoothing: binomial, smoothing_width: 15}
 wavemaker: {type: plunger, period: 1.0, amplitude: 0.025, ramp_periods: 2, draft: 0.08, width: 0.3, top: 0.1}
 gauges: {from: 0.4, to: 4.9, step: 0.1}

@@ -464,7 +464,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 79u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 81u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
@@ -473,7 +473,8 @@ TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
   const std::string channel =
       "spacing: 0.01\n"
       "time: {end: 1.0}\n"
-      "geometry: {channel: {length: 2.0, depth: 0.5}}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.5,\n"
+      "                     standing_wave: {amplitude: 0.01, mode: 2}}}\n"
       "hybrid: true\n"
       "wavemaker: {period: 1.0, amplitude: 0.02}\n"
       "gauges: {from: 0.5, to: 1.5}\n";

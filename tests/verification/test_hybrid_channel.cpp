@@ -122,3 +122,67 @@ TEST(HybridChannel, StillWaterStaysStillAcrossTheInterface) {
   for (double x : {0.3, 0.75, 1.2})
     EXPECT_NEAR(probes::elevation_at(sim.particles(), c.spacing, x), 0.0, c.spacing);
 }
+
+// A standing wave (mode 2) in a closed hybrid tank: its period is that of linear theory,
+// omega^2 = g k tanh(k h), within 2.5% (l0 = 0.01 m; measured -1.0%, docs/VALIDATION.md). Both
+// an interface whose row is strained by horizontal motion (-10%) and a lower region that does not
+// respond to the pressure fail this.
+TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
+  const double lx = 1.0, h = 0.5, a = 0.02;
+  const Case c = load_case_from_string(
+      "spacing: 0.01\n"
+      "time: {end: 1.7, dt_max: 1.0e-3}\n"
+      "mps: {pressure_gradient: corrected_minimum}\n"
+      "geometry: {channel: {length: 1.0, depth: 0.5, wall_height: 0.1,\n"
+      "                     standing_wave: {amplitude: 0.02, mode: 2}}}\n"
+      "hybrid: true\n"
+      "interface: {depth: 0.15}\n",
+      "sloshing.yaml");
+  MpsSimulation sim(c);
+  const double k = 2 * std::numbers::pi / lx;  // mode 2: one wavelength in the tank
+  const double period = 2 * std::numbers::pi / std::sqrt(c.gravity * k * std::tanh(k * h));
+  // Mode-2 amplitude of the surface from gauges, by least squares on cos(k x).
+  std::vector<double> xs;
+  for (double x = 0.025; x < lx; x += 0.05) xs.push_back(x);
+  std::vector<double> ts, mode;
+  double next = 0.0;
+  while (sim.time() < c.time.end) {
+    sim.advance(sim.next_dt());
+    if (sim.time() >= next) {
+      double num = 0.0, den = 0.0, mean = 0.0;
+      std::vector<double> e(xs.size());
+      for (std::size_t g = 0; g < xs.size(); ++g) {
+        e[g] = probes::elevation_at(sim.particles(), c.spacing, xs[g]);
+        mean += e[g] / xs.size();
+      }
+      for (std::size_t g = 0; g < xs.size(); ++g) {
+        num += (e[g] - mean) * std::cos(k * xs[g]);
+        den += std::cos(k * xs[g]) * std::cos(k * xs[g]);
+      }
+      ts.push_back(sim.time());
+      mode.push_back(num / den);
+      next = sim.time() + 0.01;
+    }
+  }
+  EXPECT_EQ(sim.lost_particles(), 0u);
+  // Best-fitting single frequency (scan), then its period.
+  double best_omega = 0.0, best_res = 1e300, best_amp = 0.0;
+  for (double om = 0.8 * 2 * std::numbers::pi / period; om < 1.2 * 2 * std::numbers::pi / period;
+       om += 1e-3) {
+    double amp = 0.0;
+    fitted_phase(ts, mode, om, &amp);
+    Eigen::MatrixXd A(ts.size(), 3);
+    Eigen::VectorXd y(ts.size());
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      A(i, 0) = 1.0, A(i, 1) = std::cos(om * ts[i]), A(i, 2) = std::sin(om * ts[i]);
+      y(i) = mode[i];
+    }
+    const Eigen::Vector3d cf = A.colPivHouseholderQr().solve(y);
+    const double res = (A * cf - y).squaredNorm();
+    if (res < best_res) best_res = res, best_omega = om, best_amp = amp;
+  }
+  const double measured = 2 * std::numbers::pi / best_omega;
+  EXPECT_NEAR(measured / period, 1.0, 0.025)
+      << "sloshing period " << measured << " s, linear theory " << period << " s";
+  EXPECT_GT(best_amp, 0.6 * a);  // still the standing wave, not damped out
+}

@@ -208,6 +208,21 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
       du_weights_(c, a) = numer / denom;
     }
   }
+  // Corner nodes where the interface meets a vertical wall: there u is the wall's normal
+  // velocity (its prescribed flux), not a one-sided difference of phi.
+  for (int end = 0; end < 2; ++end) {
+    corner_slot_[end] = -1;
+    const int node = interface_nodes_[end == 0 ? 0 : ni - 1];
+    for (std::size_t k = 0; k < wall_elements_.size(); ++k) {
+      const Element& el = mesh_[wall_elements_[k]];
+      if (std::abs(el.normal.x) < 0.99) continue;
+      for (int a = 0; a < 2; ++a)
+        if (elem_nodes_[wall_elements_[k]][a] == node) {
+          corner_slot_[end] = ni + 2 * static_cast<int>(k) + a;
+          corner_nx_[end] = el.normal.x;
+        }
+    }
+  }
   assembly_s_ = seconds_since(t_assembly);
 
   const auto t_factor = std::chrono::steady_clock::now();
@@ -316,6 +331,12 @@ void LowerRegionSolver::interface_velocity_response(const Eigen::VectorXd& dphi,
     for (int a = 0; a < m; ++a) u += du_weights_(c, a) * dphi(f + a);
     du(c) = u;
   }
+  for (int end = 0; end < 2; ++end) {
+    if (corner_slot_[end] < 0 || ni < 3) continue;
+    const int c = end == 0 ? 0 : ni - 1, c1 = end == 0 ? 1 : ni - 2, c2 = end == 0 ? 2 : ni - 3;
+    du(c) = 0.0;  // walls still
+    dw(c) = (4.0 * dw(c1) - dw(c2)) / 3.0;  // as in compute_interface_velocity
+  }
 }
 
 void LowerRegionSolver::compute_interface_velocity() {
@@ -327,6 +348,16 @@ void LowerRegionSolver::compute_interface_velocity() {
     for (int a = 0; a < m; ++a) u += du_weights_(c, a) * known_(f + a);
     u_nodes_(c) = u;
     w_nodes_(c) = q_interface_(c);  // outward normal of the lower region on the interface is +z
+  }
+  for (int end = 0; end < 2; ++end) {
+    if (corner_slot_[end] < 0 || ni < 3) continue;
+    const int c = end == 0 ? 0 : ni - 1, c1 = end == 0 ? 1 : ni - 2, c2 = end == 0 ? 2 : ni - 3;
+    u_nodes_(c) = known_(corner_slot_[end]) * corner_nx_[end];
+    // The flux at a Dirichlet/Neumann corner is the BEM's least accurate value (the field is
+    // singular there for general data). Along a vertical wall u = U(z) is uniform, so
+    // dw/dx = du/dz = 0 at the corner: take w from the parabola with zero slope through the
+    // next two nodes (uniform spacing), w_c = (4 w_1 - w_2) / 3.
+    w_nodes_(c) = (4.0 * w_nodes_(c1) - w_nodes_(c2)) / 3.0;
   }
 }
 

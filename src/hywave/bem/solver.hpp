@@ -91,8 +91,9 @@ class LowerRegionSolver {
   const Eigen::VectorXd& element_flux() const { return q_ends_; }
 
   /// Interface velocity at the interface nodes from the last solve(): u = dphi/dx by
-  /// second-order (non-uniform) 3-point differences of the nodal phi (one-sided at the two
-  /// corner nodes), w = dphi/dz = q (outward normal of the lower region at the interface is +z).
+  /// second-order (non-uniform) 3-point differences of the nodal phi (at a corner with a
+  /// vertical wall: the wall's prescribed normal velocity, and w from the parabola with zero
+  /// slope through the next two nodes), w = dphi/dz = q elsewhere (outward normal of the lower region at the interface is +z).
   const Eigen::VectorXd& interface_u() const { return u_nodes_; }
   const Eigen::VectorXd& interface_w() const { return w_nodes_; }
   /// The interface flux as a linear map of the interface potential with the walls still
@@ -149,6 +150,8 @@ class LowerRegionSolver {
   // Second-order first-derivative stencil weights on the interface nodes (3 per node).
   Eigen::Matrix<double, Eigen::Dynamic, 3> du_weights_;
   Eigen::VectorXi du_first_;  // first index of the 3-point stencil of each node
+  std::array<int, 2> corner_slot_{-1, -1};  // slot in known_ of the wall flux at each end node
+  std::array<double, 2> corner_nx_{0.0, 0.0};
 };
 
 /// Cubic Lagrange interpolation of values f at increasing nodes x (size >= 1; fewer than 4 nodes

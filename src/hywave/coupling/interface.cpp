@@ -7,6 +7,7 @@
 #include "hywave/bem/mesh.hpp"
 #include "hywave/geometry/lattice.hpp"
 #include "hywave/mps/kernel.hpp"
+#include "hywave/mps/operators.hpp"
 
 namespace hywave::coupling {
 
@@ -18,6 +19,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 /// The interface meets the end walls, where the flow has no normal velocity: data are continued
 /// evenly across them (index -j is index j), so the filters keep their full window at the ends.
+constexpr double kUnset = 1e300;
+/// Row particles closer than this many spacings to an end wall are left out of the sampling.
+constexpr double kEndGap = 1.6;
+
 double mirrored(std::span<const double> in, int i) {
   const int n = static_cast<int>(in.size());
   if (n == 1) return in[0];
@@ -68,6 +73,24 @@ void binomial(std::span<const double> in, int width, std::span<double> out) {
   }
 }
 
+/// phi <- phi - (I - B)^2 phi with B the 3-point binomial filter (1, 2, 1)/4, mirrored ends:
+/// a damping of the interface potential with response 1 - sin^4(k l / 2) per application,
+/// 1 - 1.6e-7 for a wave of 150 nodes per wavelength, 0.99 at 10 nodes, 0.88 at 5 and 0 at the
+/// node-to-node wave.
+void damp_short_waves(std::vector<double>& phi, std::vector<double>& work) {
+  const int n = static_cast<int>(phi.size());
+  work.resize(2 * phi.size());
+  double* d1 = work.data();
+  double* d2 = work.data() + n;
+  const std::span<const double> p(phi);
+  for (int i = 0; i < n; ++i)  // d1 = (I - B) phi
+    d1[i] = phi[i] - 0.25 * (mirrored(p, i - 1) + 2.0 * phi[i] + mirrored(p, i + 1));
+  const std::span<const double> q(d1, n);
+  for (int i = 0; i < n; ++i)  // d2 = (I - B) d1
+    d2[i] = d1[i] - 0.25 * (mirrored(q, i - 1) + 2.0 * d1[i] + mirrored(q, i + 1));
+  for (int i = 0; i < n; ++i) phi[i] -= d2[i];
+}
+
 HybridInterface::HybridInterface(const Case& c)
     : implicit_(c.interface.coupling == "implicit"),
       density_(c.fluid.density),
@@ -94,6 +117,13 @@ HybridInterface::HybridInterface(const Case& c)
   dphi_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nn));
   bem_->solve(phi_eigen_);
   if (implicit_) bem_->interface_flux_operator();  // built once, with the factorization
+  l0_ = l0;
+  relaxation_time_ = c.interface.relaxation_time;
+  damp_ = c.interface.short_wave_damping;
+  const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
+  re_lap_ = ref.re_lap;
+  lap2_ = re_lap_ * re_lap_;
+  lap_coef_ = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap);
 }
 
 void HybridInterface::build_layout(const ParticleSet& s) {
@@ -105,7 +135,8 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     if (s.kind[i] == Kind::Fluid || s.group[i] != geometry::kInterfaceGroup) continue;
     group_slot_[i] = static_cast<std::int32_t>(group_particles_.size());
     group_particles_.push_back(static_cast<std::uint32_t>(i));
-    if (s.kind[i] == Kind::Wall) row_particles_.push_back(static_cast<std::uint32_t>(i));
+    if (s.kind[i] == Kind::Wall && s.group[i] == geometry::kInterfaceGroup)
+      row_particles_.push_back(static_cast<std::uint32_t>(i));
   }
   std::sort(row_particles_.begin(), row_particles_.end(), [&](std::uint32_t a, std::uint32_t b) {
     return s.position[a].x < s.position[b].x || (s.position[a].x == s.position[b].x && a < b);
@@ -113,30 +144,67 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   row_x_.resize(row_particles_.size());
   row_rate_.resize(row_particles_.size());
   for (std::size_t k = 0; k < row_particles_.size(); ++k) row_x_[k] = s.position[row_particles_[k]].x;
+  // Samples for the interpolation to the nodes: the row without its two particles next to
+  // each end wall (their pressure carries the wall corner's bias, which would feed a steady
+  // climb of the row there), continued evenly across the walls (dPhi/dx = 0 at a still wall).
+  const double x0 = node_x_.front(), x1 = node_x_.back();
+  sample_of_.clear();
+  sample_x_.clear();
+  std::vector<std::pair<double, std::uint32_t>> pts;
+  for (std::size_t k = 0; k < row_particles_.size(); ++k) {
+    const double x = row_x_[k];
+    if (x < x0 + kEndGap * l0_ || x > x1 - kEndGap * l0_) continue;
+    pts.push_back({x, static_cast<std::uint32_t>(k)});
+    if (x < x0 + (kEndGap + 4.0) * l0_) pts.push_back({2.0 * x0 - x, static_cast<std::uint32_t>(k)});
+    if (x > x1 - (kEndGap + 4.0) * l0_) pts.push_back({2.0 * x1 - x, static_cast<std::uint32_t>(k)});
+  }
+  std::sort(pts.begin(), pts.end());
+  for (const auto& [x, k] : pts) {
+    sample_x_.push_back(x);
+    sample_of_.push_back(k);
+  }
+  sample_values_.resize(sample_x_.size());
   const std::size_t nn = node_x_.size();
   node_first_.resize(nn);
   node_w_.resize(nn);
   for (std::size_t m = 0; m < nn; ++m)
-    node_first_[m] = bem::lagrange_cubic_weights(row_x_, node_x_[m], node_w_[m].data());
+    node_first_[m] = bem::lagrange_cubic_weights(sample_x_, node_x_[m], node_w_[m].data());
   const std::size_t ng = group_particles_.size();
   group_first_.resize(ng);
   group_w_.resize(ng);
   group_v_.resize(ng);
   group_v_old_.resize(ng);
   const double x_lo = node_x_.front(), x_hi = node_x_.back();
+  group_rest_.resize(ng);
+  group_z_.resize(ng);
   for (std::size_t g = 0; g < ng; ++g) {
-    const double x = std::clamp(s.position[group_particles_[g]].x, x_lo, x_hi);
-    group_first_[g] = bem::lagrange_cubic_weights(node_x_, x, group_w_[g].data());
+    const std::uint32_t i = group_particles_[g];
+    const Vec2 p = s.position[i];
+    group_first_[g] = bem::lagrange_cubic_weights(node_x_, std::clamp(p.x, x_lo, x_hi),
+                                                  group_w_[g].data());
+    const auto id = static_cast<std::size_t>(s.id[i]);
+    if (id >= rest_z_by_id_.size()) rest_z_by_id_.resize(id + 1, kUnset);
+    if (rest_z_by_id_[id] == kUnset) rest_z_by_id_[id] = p.z;  // first sight: at rest
+    group_rest_[g] = rest_z_by_id_[id];
+    group_z_[g] = p.z;
+  }
+}
+
+void HybridInterface::move(ParticleSet& s, double dt) const {
+  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
+    const std::uint32_t i = group_particles_[g];
+    s.position[i].z += dt * shape_speed(g, s.velocity[i]);
   }
 }
 
 void HybridInterface::to_nodes(std::span<const double> row_values,
                                std::vector<double>& nodal) const {
   const std::size_t nn = node_x_.size();
-  const int m = static_cast<int>(std::min<std::size_t>(row_values.size(), 4));
+  for (std::size_t j = 0; j < sample_of_.size(); ++j) sample_values_[j] = row_values[sample_of_[j]];
+  const int m = static_cast<int>(std::min<std::size_t>(sample_values_.size(), 4));
   for (std::size_t k = 0; k < nn; ++k) {
     double v = 0.0;
-    for (int a = 0; a < m; ++a) v += node_w_[k][a] * row_values[node_first_[k] + a];
+    for (int a = 0; a < m; ++a) v += node_w_[k][a] * sample_values_[node_first_[k] + a];
     nodal_raw_[k] = v;
   }
   if (smoothing_ == "running_average") running_average(nodal_raw_, width_, nodal);
@@ -161,62 +229,70 @@ void HybridInterface::solve_velocities(double dt) {
   const auto t1 = std::chrono::steady_clock::now();
   bem_->solve(phi_eigen_);  // back-substitution only
   solve_s_ += seconds_since(t1);
-  const auto& un = bem_->interface_u();
-  const auto& wn = bem_->interface_w();
+  group_velocities(bem_->interface_u(), bem_->interface_w(), group_v_);
+}
+
+void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
+                                       std::vector<Vec2>& out) const {
   const int m = static_cast<int>(std::min<std::size_t>(node_x_.size(), 4));
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     Vec2 v{0.0, 0.0};
     for (int a = 0; a < m; ++a) {
-      const Eigen::Index k = group_first_[g] + a;
+      const std::size_t k = group_first_[g] + a;
       v += Vec2{un[k], wn[k]} * group_w_[g][a];
     }
-    group_v_[g] = v;
+    out[g] = v;
   }
 }
 
 void HybridInterface::begin_step(ParticleSet& s, double dt) {
   build_layout(s);
+  if (implicit_) move(s, dt);  // predictor with the old velocity
   rates(s);
   solve_velocities(dt);
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     const std::uint32_t i = group_particles_[g];
     group_v_old_[g] = s.velocity[i];
-    s.velocity[i] = group_v_[g];
+    s.acceleration[i] = Vec2{0.0, 0.0};
+    if (implicit_) {
+      // The row keeps v^n in the source (it moved with it); its acceleration to v_ref enters
+      // the dummies' pressure (ppe.hpp), the response to the pressure change the PPE operator.
+      s.acceleration[i] = (group_v_[g] - group_v_old_[g]) / dt;
+    } else {
+      s.velocity[i] = group_v_[g];
+    }
   }
-  if (!implicit_)  // explicit: the step's potential is final
+  if (!implicit_) {  // explicit: the step's potential is final; move with the new velocity
     for (std::size_t k = 0; k < node_x_.size(); ++k) phi_[k] = phi_eigen_[static_cast<Eigen::Index>(k)];
+    if (damp_) damp_short_waves(phi_, damp_work_);
+    move(s, dt);
+  }
 }
 
 void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList& nl,
-                                       const pressure::PpeSystem& sys, double re_n,
-                                       double div_coef, double nd_coef, double dt) {
+                                       const pressure::PpeSystem& sys, double dt) {
   dt_ = dt;
-  row_ppe_of_row_particle_.resize(row_particles_.size());
-  for (std::size_t k = 0; k < row_particles_.size(); ++k)
-    row_ppe_of_row_particle_[k] = sys.row_of[row_particles_[k]];
+  row_ppe_.resize(row_particles_.size());
+  for (std::size_t k = 0; k < row_particles_.size(); ++k) row_ppe_[k] = sys.row_of[row_particles_[k]];
   coupled_rows_.clear();
   coupled_start_.assign(1, 0);
   coupled_entries_.clear();
-  const double re2 = re_n * re_n;
+  const double re2 = lap2_;
   const auto& pos = s.position;
   for (std::size_t r = 0; r < sys.particle_of.size(); ++r) {
     const std::uint32_t i = sys.particle_of[r];
-    const bool in_group = group_slot_[i] >= 0;
-    Vec2 self{0.0, 0.0};
     const std::size_t before = coupled_entries_.size();
     for (std::uint32_t j : nl.of(i)) {
       const Vec2 d = pos[j] - pos[i];
       const double r2 = norm2(d);
       if (r2 >= re2) continue;
-      if (!in_group && group_slot_[j] < 0) continue;
+      if (s.kind[j] != Kind::Dummy || group_slot_[j] < 0) continue;
       const double rr = std::sqrt(r2);
-      // d(source_i)/d(v_j): divergence part w/r^2 r_ij and number-density part dt w'(r) r_ij/r
-      // (n*_i moves with the positions r* + dt v), with w'(r) = -re/r^2.
-      const Vec2 g = d * (div_coef * mps::weight(rr, re_n) / r2 + nd_coef * dt * (-re_n / r2) / rr);
-      if (group_slot_[j] >= 0) coupled_entries_.push_back({group_slot_[j], g});
-      if (in_group) self -= g;
+      // Dummy pressure P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i) with
+      // a_j = (v_j^{n+1} - v_j^n)/dt: row i's source holds -c rho sum_j w a_j.r_ij (ppe.hpp),
+      // so d(b_i)/d(v_j) = -c rho w r_ij / dt (c rho = 2d / (lambda n0_lap)).
+      coupled_entries_.push_back({group_slot_[j], d * (-lap_coef_ / dt * mps::weight(rr, re_lap_))});
     }
-    if (in_group) coupled_entries_.push_back({group_slot_[i], self});
     if (coupled_entries_.size() != before) {
       coupled_rows_.push_back(static_cast<std::uint32_t>(r));
       coupled_start_.push_back(static_cast<std::uint32_t>(coupled_entries_.size()));
@@ -228,22 +304,12 @@ void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList&
 
 void HybridInterface::apply_implicit(std::span<const double> x, std::span<double> y) const {
   // R x: the change of the group's velocity for a pressure change x at the row's particles.
-  for (std::size_t k = 0; k < row_particles_.size(); ++k) {
-    const std::int32_t r = row_ppe_of_row_particle_[k];
-    x_rate_[k] = r >= 0 ? -x[r] / density_ : 0.0;
-  }
+  for (std::size_t k = 0; k < row_particles_.size(); ++k)
+    x_rate_[k] = row_ppe_[k] >= 0 ? -x[row_ppe_[k]] / density_ : 0.0;
   to_nodes(x_rate_, nodal_);
   for (std::size_t k = 0; k < node_x_.size(); ++k) dphi_[static_cast<Eigen::Index>(k)] = dt_ * nodal_[k];
   bem_->interface_velocity_response(dphi_, du_, dw_);
-  const int m = static_cast<int>(std::min<std::size_t>(node_x_.size(), 4));
-  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
-    Vec2 v{0.0, 0.0};
-    for (int a = 0; a < m; ++a) {
-      const Eigen::Index k = group_first_[g] + a;
-      v += Vec2{du_[k], dw_[k]} * group_w_[g][a];
-    }
-    dv_[g] = v;
-  }
+  group_velocities(du_, dw_, dv_);
   // -C x: the PPE equation is A P = b(v_ref) + C (P - P^n).
   for (std::size_t c = 0; c < coupled_rows_.size(); ++c) {
     double sum = 0.0;
@@ -258,9 +324,11 @@ void HybridInterface::finish_step(ParticleSet& s, double dt) {
   rates(s);
   solve_velocities(dt);
   for (std::size_t k = 0; k < node_x_.size(); ++k) phi_[k] = phi_eigen_[static_cast<Eigen::Index>(k)];
+  if (damp_) damp_short_waves(phi_, damp_work_);
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     const std::uint32_t i = group_particles_[g];
-    s.position[i] += (group_v_[g] - group_v_old_[g]) * dt;  // r^n + dt v^{n+1}
+    // z^n + dt (w - u dz/dx)^{n+1}: the predictor moved it with the old velocity.
+    s.position[i].z += dt * (shape_speed(g, group_v_[g]) - shape_speed(g, group_v_old_[g]));
     s.velocity[i] = group_v_[g];
   }
 }

@@ -1,30 +1,53 @@
 // The data exchange across the MPS/BEM interface (seed paper, Fig. 3 and eq. 4).
 //
 // The interface group is the wall row at z = -d (with its dummy layers below), whose particles
-// move with the lower region's velocity (dPhi/dx, dPhi/dz). The chain from pressure to that
-// velocity is linear:
+// carry the lower region's velocity (dPhi/dx, dPhi/dz). The chain from pressure to velocity is
+// linear:
 //   rate_i = -P_i/rho - g z_i                at the row's particles         (eq. 4)
 //   -> 3rd-order Lagrange interpolation to the fixed BEM nodes, then a filter (binomial,
 //      running average as in the paper, quadratic Savitzky-Golay, or none)
 //   -> Phi_nodes += dt * rate                (linearised Bernoulli, integrated in time)
 //   -> BEM back-substitution: interface flux w = dPhi/dz, and u = dPhi/dx by differences
 //   -> cubic Lagrange interpolation to every particle of the group at its x.
-// (Moving the row vertically only, as the paper's Fig. 5 suggests, was tried: neighbouring
-// columns then separate and let fluid particles fall through the row.) The BEM's upper boundary
-// is the row itself, z = -(d + l0/2); the polyline z = -d is where the fluid sees its boundary.
+// The row moves VERTICALLY only, with w, and keeps u in its velocity (the fluid above slides
+// along it with the right tangential velocity; its dummy columns move rigidly with it, so the
+// wall's number density never changes). Letting the row follow u as well strains it along x by
+// ~k*xi (a few per cent), which the fluid above sees as a spurious density change: a sloshing
+// mode then ran 10% fast. Two safeguards keep the row a clean boundary over long runs:
+//  * the two row particles next to each end wall are left out of the interpolation to the
+//    nodes, which is continued evenly across the walls instead (dPhi/dx = 0 at a still wall):
+//    the wall corner biases their pressure and would make the row climb there;
+//  * after each step the potential's waves shorter than ~10 nodes are damped
+//    (interface.short_wave_damping): at those scales the interface is a surface inside the
+//    water with no restoring force, so a steady bias of the particle pressure (next to the end
+//    walls, say) would integrate into a growing local flow through the interface;
+//  * the row relaxes towards its height at rest with the time constant
+//    interface.relaxation_time (default 2 s): a steady circulation through the interface, which
+//    start-up transients leave behind and nothing in the linear lower region damps, would
+//    otherwise carry the Eulerian row off without bound. Against a wave of period T the
+//    relaxation shifts the row's phase by atan(T / (2 pi tau)) (4 degrees at T = 1 s), the
+//    velocities the fluid sees not at all.
+// The BEM's upper boundary is the row itself, z = -(d + l0/2); the polyline z = -d is where the
+// fluid sees its boundary.
 //
 // Two ways to step it (case key interface.coupling):
 //  * explicit (the paper's): before the pressure solve, Phi advances with the previous step's
-//    pressure and the row moves with the resulting velocity. The interface then lags the
-//    pressure by a step; the lower region's inertia is fed back explicitly, an added-mass loop
-//    whose gain grows with resolution: waves come out too long and fine spacings go unstable.
-//  * implicit: the row first moves with its old velocity; its velocity in the pressure
-//    equation's source is v(P^{n+1}) = v_ref + R (P^{n+1} - P^n), with v_ref the chain above fed
-//    with P^n, and R = dv/dP the (dense) linear response of the chain: so the PPE solves for the
-//    pressure and the interface motion together (a monolithic, Dirichlet-to-Neumann coupled
-//    projection). The PPE term is -C x, C x = d(source)/dv . R x, applied matrix-free
-//    (apply_implicit). After the solve Phi is committed with P^{n+1}, the row gets
-//    v^{n+1} = v(P^{n+1}) and its positions are corrected to r^n + dt v^{n+1}.
+//    pressure and the row moves with the resulting velocity, which the PPE source sees. The
+//    lower region's inertia is fed back with a lag of one step, an added-mass loop whose gain
+//    grows with resolution: fine spacings go unstable.
+//  * implicit: the row first moves with its old velocity v^n. Its velocity at t + dt is
+//    v(P^{n+1}) = v_ref + R (P^{n+1} - P^n), v_ref being the chain fed with P^n, R = dv/dP its
+//    dense linear response (one matrix-vector product with the BEM's flux operator). The
+//    interface acceleration (v^{n+1} - v^n)/dt enters the PPE the way any wall's does, through
+//    its dummies' pressure P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i), so the PPE
+//    solves for the pressure and the interface motion together (a Neumann condition
+//    dP/dn = rho (g - a).n whose a is the lower region's response: a monolithic
+//    Dirichlet-to-Neumann coupling, free of the added-mass instability). The operator's extra
+//    term -C x is applied matrix-free (apply_implicit). After the solve Phi is committed with
+//    P^{n+1}, the row gets v^{n+1} and its height is corrected to z^n + dt w^{n+1}.
+// Node-to-node noise of the MPS pressure is what the filter is for: with the binomial filter
+// over 5 nodes the row of a sloshing tank roughened and broke within 2 s; over 15 nodes
+// (response cos^14(k l0 / 2): 0.997 for 150 nodes per wavelength) it stays smooth.
 #pragma once
 #include <memory>
 #include <vector>
@@ -48,17 +71,15 @@ class HybridInterface {
 
   bool implicit() const { return implicit_; }
 
-  /// Before the pressure solve. Explicit: Phi advances with the present pressure and the group
-  /// gets the new velocity (the caller then moves it). Implicit: the caller has already moved the
-  /// group with its old velocity; the group gets v_ref (see above).
+  /// Before the pressure solve; moves the group (the caller must not). Explicit: Phi advances
+  /// with the present pressure, the group gets the new velocity and moves with it. Implicit: the
+  /// group moves with its old velocity and gets the acceleration to v_ref (see above).
   void begin_step(ParticleSet& s, double dt);
 
-  /// Implicit only, after the PPE is assembled: the rows whose source depends on the group's
-  /// velocity and their coefficients d(source)/dv. div_coef multiplies sum_j w/r^2 (v_j - v_i).r_ij
-  /// (the divergence part of the source) and nd_coef multiplies n*_i - n0 (number-density part);
-  /// both as in pressure::assemble_ppe.
-  void prepare_implicit(const ParticleSet& s, const NeighborList& nl, const pressure::PpeSystem& sys,
-                        double re_n, double div_coef, double nd_coef, double dt);
+  /// Implicit only, after the PPE is assembled: the rows that see dummies of the group and
+  /// their coefficients d(b_i)/d(v_j) through the dummies' pressure.
+  void prepare_implicit(const ParticleSet& s, const NeighborList& nl,
+                        const pressure::PpeSystem& sys, double dt);
   /// y += -C x for a vector x over the PPE rows (the interface term of the PPE operator).
   void apply_implicit(std::span<const double> x, std::span<double> y) const;
 
@@ -81,10 +102,23 @@ class HybridInterface {
   void to_nodes(std::span<const double> row_values, std::vector<double>& nodal) const;
   /// Rate of the row's particles from the present pressure and positions (eq. 4).
   void rates(const ParticleSet& s);
+  /// Moves the group with its present velocity: vertically, at the speed w - u dz/dx that keeps
+  /// the row on the material interface (see the header).
+  void move(ParticleSet& s, double dt) const;
+  /// Vertical speed of a group particle carrying velocity v: w, less a slow relaxation towards its
+  /// height at rest (interface.relaxation_time; see the header).
+  double shape_speed(std::size_t g, Vec2 v) const {
+    return relaxation_time_ > 0.0 ? v.z - (group_z_[g] - group_rest_[g]) / relaxation_time_ : v.z;
+  }
+  /// Velocity of every group particle from nodal (u, w) (with the Taylor term for dummies).
+  void group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
+                        std::vector<Vec2>& out) const;
+
   /// Phi_nodes = phi_ + dt * rate, BEM solve, velocities of the group into group_v_.
   void solve_velocities(double dt);
 
   bool implicit_;
+  double re_lap_ = 0.0, lap2_ = 0.0, lap_coef_ = 0.0;
   double density_, gravity_;
   std::string smoothing_;
   int width_;
@@ -97,18 +131,27 @@ class HybridInterface {
   // Layout of the present step (rebuilt each step; buffers reused).
   std::vector<std::uint32_t> row_particles_;  // the row's wall particles, by increasing x
   std::vector<double> row_x_, row_rate_;
-  std::vector<std::int32_t> node_first_;      // Lagrange stencils particles -> nodes
+  std::vector<std::uint32_t> sample_of_;      // interpolation samples: row index, x (sorted)
+  std::vector<double> sample_x_;
+  mutable std::vector<double> sample_values_;
+  std::vector<std::int32_t> node_first_;      // Lagrange stencils samples -> nodes
   std::vector<std::array<double, 4>> node_w_;
   std::vector<std::uint32_t> group_particles_;  // every particle of the group (wall + dummy)
   std::vector<std::int32_t> group_first_;       // Lagrange stencils nodes -> group particles
   std::vector<std::array<double, 4>> group_w_;
   std::vector<std::int32_t> group_slot_;        // particle -> index in group_particles_ or -1
   std::vector<Vec2> group_v_, group_v_old_;
+  double relaxation_time_ = 0.0;
+  bool damp_ = true;
+  std::vector<double> damp_work_;
+  std::vector<double> rest_z_by_id_;           // height at rest of each group particle, by id
+  std::vector<double> group_rest_, group_z_;   // per group particle: at rest, at layout time
   mutable std::vector<double> nodal_raw_, nodal_;
 
   // Implicit term: rows of the PPE coupled to the group, entries (group slot, coefficient).
   double dt_ = 0.0;
-  std::vector<std::int32_t> row_ppe_of_row_particle_;  // PPE row of each row particle, or -1
+  double l0_ = 0.0;
+  std::vector<std::int32_t> row_ppe_;  // PPE row of each row particle, or -1
   std::vector<std::uint32_t> coupled_rows_, coupled_start_;
   std::vector<std::pair<std::int32_t, Vec2>> coupled_entries_;
   mutable std::vector<double> x_rate_;

@@ -184,6 +184,18 @@ ParticleSet generate_particles(const Case& c) {
     }
   }
 
+  if (c.hybrid) {
+    // Below the interface the end walls border the lower region, not fluid particles: their
+    // particles there are dummies (no pressure unknown of their own, which would float free of
+    // any fluid next to the moving interface row and bias the row's corner pressure).
+    for (auto& [k, kind] : points) {
+      const auto g = group_of.find(k);
+      if (kind == Kind::Wall && (g == group_of.end() || g->second == kFixed) &&
+          lattice_point(k, l0).z < -c.interface.depth)
+        kind = Kind::Dummy;
+    }
+  }
+
   ParticleSet s;
   std::map<LatticeIndex, Vec2> fluid_velocity(fluid.begin(), fluid.end());
   for (const auto& [k, kind] : points) {

@@ -104,10 +104,14 @@ struct InterfaceSpec {
   /// "binomial" (discrete Gaussian, removes the node-to-node wave), "running_average" (the
   /// paper's), "savitzky_golay" (quadratic) or "none".
   std::string smoothing = "binomial";
-  int smoothing_width = 5;  ///< nodes in the filter window (odd) [-]
+  int smoothing_width = 15;  ///< nodes in the filter window (odd) [-]
   /// "implicit": the interface velocity at t + dt is solved together with the pressure
   /// (coupling/interface.hpp); "explicit": from the previous step's pressure, as in the paper.
   std::string coupling = "implicit";
+  /// Time constant of the row's relaxation towards z = -d (0: none) [s].
+  double relaxation_time = 2.0;
+  /// Damp the interface potential's waves shorter than ~10 nodes each step (see interface.hpp).
+  bool short_wave_damping = true;
 };
 
 /// Triangular plunger wave maker at the left end, oscillating vertically (seed paper, Fig. 4):

@@ -258,6 +258,8 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.smoothing = r.choice("smoothing", in.smoothing, kSmoothings);
   in.smoothing_width = r.integer("smoothing_width", in.smoothing_width, 1);
   in.coupling = r.choice("coupling", in.coupling, {"implicit", "explicit"});
+  in.relaxation_time = r.number("relaxation_time", in.relaxation_time, at_least(0.0));
+  in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
   r.finish();
   if (!r.dry_run() && in.smoothing_width % 2 == 0)
     r.fail("smoothing_width", fmt::format("must be odd (got {})", in.smoothing_width));
@@ -626,6 +628,8 @@ std::string resolved_case_yaml(const Case& c) {
   emit_name(out, "smoothing", c.interface.smoothing);
   out << YAML::Key << "smoothing_width" << YAML::Value << c.interface.smoothing_width;
   emit_name(out, "coupling", c.interface.coupling);
+  emit_number(out, "relaxation_time", c.interface.relaxation_time);
+  out << YAML::Key << "short_wave_damping" << YAML::Value << c.interface.short_wave_damping;
   out << YAML::EndMap;
   if (c.wavemaker.enabled) {
     out << YAML::Key << "wavemaker" << YAML::Value << YAML::BeginMap;

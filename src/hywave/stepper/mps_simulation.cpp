@@ -91,27 +91,21 @@ void MpsSimulation::move_solids(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (s.kind[i] != Kind::Fluid && s.group[i] != geometry::kFixed) s.acceleration[i] = s.velocity[i];
-  const bool implicit = interface_ && interface_->implicit();
-  // Explicit coupling: the interface's new velocity from the present pressure (seed eq. 4,
-  // Fig. 3), then it moves with it like any prescribed wall.
-  if (interface_ && !implicit) interface_->begin_step(s, dt);
   const double w_plunger =
       plunger_ ? (plunger_->displacement(time_ + dt) - plunger_->displacement(time_)) / dt : 0.0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed) continue;
+    if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed ||
+        s.group[i] == geometry::kInterfaceGroup)
+      continue;
     if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
     // A prescribed wall's acceleration enters the pressure its dummies show to the fluid
-    // (ppe.hpp). Not the interface's: its inertia is the lower region's, which the implicit
-    // coupling puts into the pressure equation itself (and the explicit one leaves out).
-    s.acceleration[i] = s.group[i] == geometry::kInterfaceGroup
-                            ? Vec2{0.0, 0.0}
-                            : (s.velocity[i] - s.acceleration[i]) / dt;
-    s.position[i] += s.velocity[i] * dt;  // implicit interface: predictor with the old velocity
+    // (ppe.hpp).
+    s.acceleration[i] = (s.velocity[i] - s.acceleration[i]) / dt;
+    s.position[i] += s.velocity[i] * dt;
   }
-  // Implicit coupling: at the predicted positions, the velocity the present pressure gives;
-  // the pressure solve adds the response to the pressure change.
-  if (implicit) interface_->begin_step(s, dt);
+  // The interface row moves with the lower region (seed eq. 4, Fig. 3; coupling/interface.hpp).
+  if (interface_) interface_->begin_step(s, dt);
 }
 
 namespace {
@@ -164,8 +158,7 @@ StepReport MpsSimulation::advance(double dt) {
     pressure::SolveInfo info;
     if (interface_ && interface_->implicit()) {
       // (A - C) P = b - C P^n: the interface velocity responds to the pressure change.
-      const auto src = pressure::source_coefficients(c.pressure, ref_, dt);
-      interface_->prepare_implicit(s, neighbors_, ppe_, ref_.re_n, src.div, src.nd, dt);
+      interface_->prepare_implicit(s, neighbors_, ppe_, dt);
       interface_->apply_implicit(ppe_.x, ppe_.b);  // x holds P^n (warm start)
       info = solver_->solve(CoupledPpeOperator(ppe_.a, *interface_), ppe_.b, ppe_.x);
     } else {
@@ -227,8 +220,9 @@ std::size_t MpsSimulation::remove_lost_particles() {
             "{} particle {} of a moving {} left the domain at t = {:.6g} s: it is at (x, z) = "
             "({:.4g}, {:.4g}) m; the {} is unstable",
             kind_name(s.kind[i]), s.id[i],
-            s.group[i] == geometry::kInterfaceGroup ? "MPS/BEM interface" : "wave maker", time_,
-            r.x, r.z, s.group[i] == geometry::kInterfaceGroup ? "coupling" : "wave maker motion"));
+            s.group[i] == geometry::kInterfaceGroup ? "MPS/BEM interface" : "wave maker",
+            time_, r.x, r.z,
+            s.group[i] == geometry::kInterfaceGroup ? "coupling" : "wave maker motion"));
       continue;
     }
     if (bad || outside) {
