@@ -1,7 +1,9 @@
 # Thin wrapper over CMake. `make demo` and `make test` are the two commands of the README.
 BUILD ?= build
 JOBS ?= $(shell nproc)
-DEMO_CASE ?= examples/dambreak.yaml
+DEMO_CASE ?= examples/channel_T1.0_h0.5.yaml
+# The hybrid channel for 6 s on 2 threads: a few minutes; the waves reach mid-tank.
+DEMO_ARGS ?= --end-time 6 --threads 2
 CMAKE_FLAGS ?=
 DEPS := cmake g++ make libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libgtest-dev \
         libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-yaml
@@ -20,7 +22,7 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	$(BUILD)/hywave run $(DEMO_CASE) -o out/demo
+	$(BUILD)/hywave run $(DEMO_CASE) -o out/demo $(DEMO_ARGS)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE heavy

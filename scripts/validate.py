@@ -41,7 +41,7 @@ import render  # noqa: E402
 import waves  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
-CASES = ["hydrostatic", "dambreak", "bem", "channel"]
+CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -51,6 +51,7 @@ HYDRO_FLAT_TOL_SPACINGS = 0.5
 DAMBREAK_REL_TOL = 0.05
 DAMBREAK_T_MAX = 3.0
 WAVELENGTH_REL_TOL = 0.02   # issue target: within 2% of linear theory (aim 1%)
+SLOSH_PERIOD_TOL = 0.02     # the same accuracy for a standing wave's period
 DAMBREAK_L = 0.146          # column width [m] of examples/dambreak.yaml
 HYDRO_DEPTH = 0.5           # water depth [m] of examples/hydrostatic.yaml, surface at z = 0
 FINE_RUN_BUDGET_S = 600.0   # the finest dam-break resolution runs only if estimated under this
@@ -59,12 +60,14 @@ SETTINGS = {
     # name: dict of settings per mode
     "full": {
         "channel": {"end": 10.0, "spacing": 0.01, "sweep_end": 12.0, "pure_mps": True},
+        "sloshing": {"end": 4.0, "spacings": [0.01, 0.005]},
         "hydrostatic": {"set": {}, "end": 2.0, "avg": (1.0, 2.0)},
         "dambreak": {"end": 0.4, "spacings": [0.0073, 0.00365], "optional": [0.001825],
                      "primary": 0.00365},
     },
     "quick": {
         "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
+        "sloshing": {"end": 2.5, "spacings": [0.01]},
         "hydrostatic": {"set": {"spacing": 0.02}, "end": 1.0, "avg": (0.5, 1.0)},
         "dambreak": {"end": 0.26, "spacings": [0.0073], "optional": [], "primary": 0.0073},
     },
@@ -476,6 +479,62 @@ def channel_run_name(case_file, sets):
     return base + tag
 
 
+def validate_sloshing(r, figdir):
+    cfg = SETTINGS[r.mode]["sloshing"]
+    case_file = "examples/sloshing.yaml"
+    lines = ["## Sloshing: a standing wave's period (hybrid and pure MPS)", "",
+             "The second mode of a closed tank 1 m long and 0.5 m deep (`examples/sloshing.yaml`), "
+             "started from the surface a cos(2 pi x / 1 m), a = 0.02 m, at rest. Its period checks "
+             "the dispersion relation of the whole coupled model without a wave maker or "
+             "reflections: the mode's amplitude is taken from the gauge array each 0.01 s and the "
+             "best-fitting single frequency gives the period (`scripts/waves.py --standing`). "
+             "Linear theory: 0.8018 s. Hybrid runs put the interface at d = 0.15 m.", ""]
+    jobs = []
+    for l0 in cfg["spacings"]:
+        for label, sets in (("hybrid, implicit coupling", {}),
+                            ("hybrid, explicit coupling (paper)", {"interface.coupling": "explicit"}),
+                            ("pure MPS", {"hybrid": "false"})):
+            if l0 < 0.01 and label.startswith("pure"):
+                continue
+            sets = dict(sets, spacing=l0)
+            jobs.append((label, l0, ("sloshing" + "".join(f"_{k.split('.')[-1]}{v}" for k, v in
+                                                          sorted(sets.items()))),
+                         sets))
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(j[2], case_file, cfg["end"], j[3])), jobs))
+    lines += ["| model | l0 [m] | particles | period [s] | error | result | mode amplitude at the end "
+              "[mm] | wall time |", "|---|---:|---:|---:|---:|---|---:|---:|"]
+    plots = []
+    for (label, l0, name, sets), (outdir, summ, cmd) in results:
+        if summ is None or summ.get("status") != "completed":
+            msg = summ.get("message", "no summary") if summ else "no summary"
+            lines.append(f"| {label} | {l0} | - | - | - | FAIL (run: {msg}) | - | - |")
+            continue
+        res = waves.standing_wave(outdir, 2, 1.0, 0.5)
+        ok = abs(res["period_error"]) <= SLOSH_PERIOD_TOL
+        amp_end = float(np.max(np.abs(res["mode_amplitude"][res["t"] > res["t"][-1] - 0.8])))
+        lines.append(f"| {label} | {l0} | {summ['n_particles']['total']} | {res['period']:.4f} | "
+                     f"{100 * res['period_error']:+.2f}% | {pf(ok)} (< {100 * SLOSH_PERIOD_TOL:.0f}%) "
+                     f"| {1e3 * amp_end:.1f} | {fmt_s(summ['wall_time_s'])} |")
+        plots.append((f"{label}, l0 = {l0} m", res))
+    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    try:
+        fig, ax = plt.subplots(figsize=(8, 3.5))
+        for lab, res in plots:
+            ax.plot(res["t"], 1e3 * res["mode_amplitude"], lw=1, label=lab)
+        t = np.linspace(0, cfg["end"], 800)
+        T = plots[0][1]["period_theory"] if plots else 0.8018
+        ax.plot(t, 20 * np.cos(2 * np.pi * t / T), "k--", lw=0.8, label="linear theory")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("mode-2 amplitude [mm]")
+        ax.legend(fontsize=7)
+        ax.set_title("Sloshing, mode 2, 1 m x 0.5 m tank")
+        lines += save_figure(fig, figdir, "sloshing.png", "sloshing", dpi=110)
+    except Exception as e:  # noqa: BLE001
+        lines += [f"(plot failed: {e})", ""]
+    return lines
+
+
 def validate_channel(r, figdir):
     cfg = SETTINGS[r.mode]["channel"]
     lines = ["## Wave channel (hybrid MPS-BEM)", "",
@@ -681,6 +740,8 @@ def main(argv=None):
                 body += validate_dambreak(r, figdir)
             elif name == "bem":
                 body += validate_bem(r)
+            elif name == "sloshing":
+                body += validate_sloshing(r, figdir)
             elif name == "channel":
                 body += validate_channel(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure

@@ -7,7 +7,10 @@ that starts when the steady wave train has arrived (end of the ramp + travel at 
 velocity + one period) and ends before the reflection from the far wall returns. The phase
 atan2(b, a) grows along the tank as k x; its slope over the gauges gives k and the wavelength.
 
-Usage: waves.py OUTDIR [--json]
+With --standing, the period of the standing-wave mode a sloshing case starts from
+(geometry.channel.standing_wave), from the mode's amplitude in the gauge records.
+
+Usage: waves.py OUTDIR [--json] [--standing]
 """
 import json
 import math
@@ -87,6 +90,33 @@ def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=
     return result
 
 
+def standing_wave(outdir, mode, length, depth, g=9.81):
+    """Period of a standing-wave mode from the gauge array: the mode's amplitude
+    a(t) = least-squares coefficient of cos(mode pi x / length) in the gauge records, then the
+    single frequency whose sinusoid fits a(t) best. Returns measured and linear-theory periods."""
+    pr = hywave_io.read_probes(outdir)
+    t = pr["t"]
+    cols = gauge_columns(pr)
+    xs = np.array([x for x, _ in cols])
+    E = np.column_stack([pr[name] for _, name in cols])
+    ok = np.all(np.isfinite(E), axis=1)
+    t, E = t[ok], E[ok]
+    k = mode * math.pi / length
+    M = np.column_stack([np.ones_like(xs)] + [np.cos(m * math.pi * xs / length) for m in range(1, 6)])
+    amp = np.linalg.lstsq(M, E.T, rcond=None)[0][mode]
+    omega_th = math.sqrt(g * k * math.tanh(k * depth))
+    best = None
+    for om in np.linspace(0.7 * omega_th, 1.3 * omega_th, 3001):
+        X = np.column_stack([np.ones_like(t), np.cos(om * t), np.sin(om * t)])
+        c, *_ = np.linalg.lstsq(X, amp, rcond=None)
+        r = float(np.sum((X @ c - amp) ** 2))
+        if best is None or r < best[0]:
+            best = (r, om, math.hypot(c[1], c[2]))
+    return {"period": 2 * math.pi / best[1], "period_theory": 2 * math.pi / omega_th,
+            "period_error": omega_th / best[1] - 1, "amplitude": best[2],
+            "rms_misfit": math.sqrt(best[0] / len(t)), "t": t, "mode_amplitude": amp}
+
+
 def analyse_run(outdir):
     with open(os.path.join(outdir, "case.yaml")) as f:
         case = yaml.safe_load(f)
@@ -100,6 +130,17 @@ def main(argv):
     if len(argv) < 2:
         print(__doc__)
         return 2
+    if "--standing" in argv:
+        with open(os.path.join(argv[1], "case.yaml")) as f:
+            case = yaml.safe_load(f)
+        ch = case["geometry"]["channel"]
+        sw = ch.get("standing_wave", {})
+        r = standing_wave(argv[1], int(sw.get("mode", 1)), float(ch["length"]), float(ch["depth"]),
+                          float(case.get("gravity", 9.81)))
+        print(f"standing wave mode {sw.get('mode', 1)}: period {r['period']:.4f} s, linear theory "
+              f"{r['period_theory']:.4f} s (error {100 * r['period_error']:+.2f} %), "
+              f"amplitude {1e3 * r['amplitude']:.2f} mm")
+        return 0
     res = analyse_run(argv[1])
     if "--json" in argv:
         print(json.dumps(res, indent=2))
