@@ -548,7 +548,11 @@ def validate_channel(r, figdir):
     for case_file, _, _ in TABLE1:
         sets = {"spacing": cfg["spacing"]}
         jobs.append((channel_run_name(case_file, {}), case_file, cfg["end"], sets))
-    for T, h, d in SWEEP:
+    sweep = [] if r.args.no_sweep else SWEEP
+    if r.args.no_sweep:
+        lines += ["The period/depth sweep (T, h, d) = " + ", ".join(str(x) for x in SWEEP) +
+                  " was **not run** for this report (`--no-sweep`).", ""]
+    for T, h, d in sweep:
         L = waves.dispersion(T, h)["wavelength"]
         length = max(5.0, round(4.0 * L, 1))
         sets = {"spacing": cfg["spacing"], "wavemaker.period": T, "geometry.channel.depth": h,
@@ -713,6 +717,8 @@ def main(argv=None):
     ap.add_argument("--only", choices=CASES, action="append",
                     help="run only this case (repeatable)")
     ap.add_argument("--rerun", action="store_true", help="run again even when results are current")
+    ap.add_argument("--no-sweep", action="store_true",
+                    help="channel: only the Table 1 cases and the pure-MPS comparison")
     ap.add_argument("--end-time", type=float, help="development: cap every run's simulated time [s]")
     ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per run (default 1)")
     ap.add_argument("--jobs", type=int, default=2, help="runs at once where a case has several")

@@ -20,7 +20,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// The interface meets the end walls, where the flow has no normal velocity: data are continued
 /// evenly across them (index -j is index j), so the filters keep their full window at the ends.
 constexpr double kUnset = 1e300;
-/// Row particles closer than this many spacings to an end wall are left out of the sampling.
+/// Row particles closer than this many spacings to an end wall are left out of the interpolation
+/// to the nodes (their pressure carries the wall corner's bias).
 constexpr double kEndGap = 1.6;
 
 double mirrored(std::span<const double> in, int i) {

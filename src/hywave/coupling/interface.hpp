@@ -98,19 +98,19 @@ class HybridInterface {
 
  private:
   void build_layout(const ParticleSet& s);
-  /// Lagrange to nodes then filter: per-particle values (row order) -> filtered nodal values.
+  /// Lagrange to nodes then filter: per-row-particle values -> filtered nodal values (the row
+  /// next to the end walls excluded and continued evenly across them).
   void to_nodes(std::span<const double> row_values, std::vector<double>& nodal) const;
   /// Rate of the row's particles from the present pressure and positions (eq. 4).
   void rates(const ParticleSet& s);
-  /// Moves the group with its present velocity: vertically, at the speed w - u dz/dx that keeps
-  /// the row on the material interface (see the header).
+  /// Moves the group with its present velocity: vertically only (see the header).
   void move(ParticleSet& s, double dt) const;
   /// Vertical speed of a group particle carrying velocity v: w, less a slow relaxation towards its
   /// height at rest (interface.relaxation_time; see the header).
   double shape_speed(std::size_t g, Vec2 v) const {
     return relaxation_time_ > 0.0 ? v.z - (group_z_[g] - group_rest_[g]) / relaxation_time_ : v.z;
   }
-  /// Velocity of every group particle from nodal (u, w) (with the Taylor term for dummies).
+  /// Velocity of every group particle from nodal (u, w): cubic Lagrange interpolation at its x.
   void group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
                         std::vector<Vec2>& out) const;
 
