@@ -497,9 +497,7 @@ def validate_sloshing(r, figdir):
             if l0 < 0.01 and label.startswith("pure"):
                 continue
             sets = dict(sets, spacing=l0)
-            jobs.append((label, l0, ("sloshing" + "".join(f"_{k.split('.')[-1]}{v}" for k, v in
-                                                          sorted(sets.items()))),
-                         sets))
+            jobs.append((label, l0, channel_run_name(case_file, sets), sets))
     with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
         results = list(pool.map(lambda j: (j, r.run(j[2], case_file, cfg["end"], j[3])), jobs))
     lines += ["| model | l0 [m] | particles | period [s] | error | result | mode amplitude at the end "
@@ -510,7 +508,7 @@ def validate_sloshing(r, figdir):
             msg = summ.get("message", "no summary") if summ else "no summary"
             lines.append(f"| {label} | {l0} | - | - | - | FAIL (run: {msg}) | - | - |")
             continue
-        res = waves.standing_wave(outdir, 2, 1.0, 0.5)
+        res = waves.standing_wave_run(outdir)
         ok = abs(res["period_error"]) <= SLOSH_PERIOD_TOL
         amp_end = float(np.max(np.abs(res["mode_amplitude"][res["t"] > res["t"][-1] - 0.8])))
         lines.append(f"| {label} | {l0} | {summ['n_particles']['total']} | {res['period']:.4f} | "

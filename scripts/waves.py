@@ -102,7 +102,8 @@ def standing_wave(outdir, mode, length, depth, g=9.81):
     ok = np.all(np.isfinite(E), axis=1)
     t, E = t[ok], E[ok]
     k = mode * math.pi / length
-    M = np.column_stack([np.ones_like(xs)] + [np.cos(m * math.pi * xs / length) for m in range(1, 6)])
+    M = np.column_stack([np.ones_like(xs)] +
+                        [np.cos(m * math.pi * xs / length) for m in range(1, max(6, mode + 2))])
     amp = np.linalg.lstsq(M, E.T, rcond=None)[0][mode]
     omega_th = math.sqrt(g * k * math.tanh(k * depth))
     best = None
@@ -115,6 +116,18 @@ def standing_wave(outdir, mode, length, depth, g=9.81):
     return {"period": 2 * math.pi / best[1], "period_theory": 2 * math.pi / omega_th,
             "period_error": omega_th / best[1] - 1, "amplitude": best[2],
             "rms_misfit": math.sqrt(best[0] / len(t)), "t": t, "mode_amplitude": amp}
+
+
+def standing_wave_run(outdir):
+    """standing_wave() for a sloshing run, its mode, tank and gravity read from OUTDIR/case.yaml."""
+    with open(os.path.join(outdir, "case.yaml")) as f:
+        case = yaml.safe_load(f)
+    ch = case["geometry"]["channel"]
+    mode = int(ch.get("standing_wave", {}).get("mode", 1))
+    res = standing_wave(outdir, mode, float(ch["length"]), float(ch["depth"]),
+                        float(case.get("gravity", 9.81)))
+    res["mode"] = mode
+    return res
 
 
 def analyse_run(outdir):
@@ -131,13 +144,8 @@ def main(argv):
         print(__doc__)
         return 2
     if "--standing" in argv:
-        with open(os.path.join(argv[1], "case.yaml")) as f:
-            case = yaml.safe_load(f)
-        ch = case["geometry"]["channel"]
-        sw = ch.get("standing_wave", {})
-        r = standing_wave(argv[1], int(sw.get("mode", 1)), float(ch["length"]), float(ch["depth"]),
-                          float(case.get("gravity", 9.81)))
-        print(f"standing wave mode {sw.get('mode', 1)}: period {r['period']:.4f} s, linear theory "
+        r = standing_wave_run(argv[1])
+        print(f"standing wave mode {r['mode']}: period {r['period']:.4f} s, linear theory "
               f"{r['period_theory']:.4f} s (error {100 * r['period_error']:+.2f} %), "
               f"amplitude {1e3 * r['amplitude']:.2f} mm")
         return 0

@@ -26,9 +26,10 @@ double linear_wavenumber(double period, double depth, double g) {
   return k;
 }
 
-/// Phase of a0 + a cos(wt) + b sin(wt) fitted to (t, eta).
+/// Phase of a0 + a cos(wt) + b sin(wt) fitted to (t, eta); also its amplitude and, if asked, the
+/// sum of squared residuals.
 double fitted_phase(const std::vector<double>& t, const std::vector<double>& eta, double omega,
-                    double* amplitude) {
+                    double* amplitude, double* residual = nullptr) {
   Eigen::MatrixXd A(t.size(), 3);
   Eigen::VectorXd y(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -39,6 +40,7 @@ double fitted_phase(const std::vector<double>& t, const std::vector<double>& eta
   }
   const Eigen::Vector3d c = A.colPivHouseholderQr().solve(y);
   *amplitude = std::hypot(c(1), c(2));
+  if (residual) *residual = (A * c - y).squaredNorm();
   return std::atan2(c(2), c(1));
 }
 
@@ -169,16 +171,8 @@ TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
   double best_omega = 0.0, best_res = 1e300, best_amp = 0.0;
   for (double om = 0.8 * 2 * std::numbers::pi / period; om < 1.2 * 2 * std::numbers::pi / period;
        om += 1e-3) {
-    double amp = 0.0;
-    fitted_phase(ts, mode, om, &amp);
-    Eigen::MatrixXd A(ts.size(), 3);
-    Eigen::VectorXd y(ts.size());
-    for (std::size_t i = 0; i < ts.size(); ++i) {
-      A(i, 0) = 1.0, A(i, 1) = std::cos(om * ts[i]), A(i, 2) = std::sin(om * ts[i]);
-      y(i) = mode[i];
-    }
-    const Eigen::Vector3d cf = A.colPivHouseholderQr().solve(y);
-    const double res = (A * cf - y).squaredNorm();
+    double amp = 0.0, res = 0.0;
+    fitted_phase(ts, mode, om, &amp, &res);
     if (res < best_res) best_res = res, best_omega = om, best_amp = amp;
   }
   const double measured = 2 * std::numbers::pi / best_omega;

@@ -319,45 +319,38 @@ const Eigen::MatrixXd& LowerRegionSolver::interface_flux_operator() {
 
 void LowerRegionSolver::interface_velocity_response(const Eigen::VectorXd& dphi,
                                                     Eigen::VectorXd& du, Eigen::VectorXd& dw) {
-  const int ni = n_interface();
   const Eigen::MatrixXd& q = interface_flux_operator();
-  dw.resize(ni);
-  du.resize(ni);
+  dw.resize(n_interface());
   dw.noalias() = q * dphi;
-  const int m = std::min(ni, 3);
-  for (int c = 0; c < ni; ++c) {
-    const int f = du_first_(c);
-    double u = 0.0;
-    for (int a = 0; a < m; ++a) u += du_weights_(c, a) * dphi(f + a);
-    du(c) = u;
-  }
-  for (int end = 0; end < 2; ++end) {
-    if (corner_slot_[end] < 0 || ni < 3) continue;
-    const int c = end == 0 ? 0 : ni - 1, c1 = end == 0 ? 1 : ni - 2, c2 = end == 0 ? 2 : ni - 3;
-    du(c) = 0.0;  // walls still
-    dw(c) = (4.0 * dw(c1) - dw(c2)) / 3.0;  // as in compute_interface_velocity
-  }
+  interface_velocity_from(dphi, nullptr, du, dw);
 }
 
 void LowerRegionSolver::compute_interface_velocity() {
+  w_nodes_ = q_interface_;  // outward normal of the lower region on the interface is +z
+  interface_velocity_from(known_.head(n_interface()), &known_, u_nodes_, w_nodes_);
+}
+
+void LowerRegionSolver::interface_velocity_from(const Eigen::Ref<const Eigen::VectorXd>& phi,
+                                                const Eigen::VectorXd* known, Eigen::VectorXd& u,
+                                                Eigen::VectorXd& w) const {
   const int ni = n_interface();
   const int m = std::min(ni, 3);
+  u.resize(ni);
   for (int c = 0; c < ni; ++c) {
     const int f = du_first_(c);
-    double u = 0.0;
-    for (int a = 0; a < m; ++a) u += du_weights_(c, a) * known_(f + a);
-    u_nodes_(c) = u;
-    w_nodes_(c) = q_interface_(c);  // outward normal of the lower region on the interface is +z
+    double v = 0.0;
+    for (int a = 0; a < m; ++a) v += du_weights_(c, a) * phi(f + a);
+    u(c) = v;
   }
   for (int end = 0; end < 2; ++end) {
     if (corner_slot_[end] < 0 || ni < 3) continue;
     const int c = end == 0 ? 0 : ni - 1, c1 = end == 0 ? 1 : ni - 2, c2 = end == 0 ? 2 : ni - 3;
-    u_nodes_(c) = known_(corner_slot_[end]) * corner_nx_[end];
+    u(c) = known ? (*known)(corner_slot_[end]) * corner_nx_[end] : 0.0;
     // The flux at a Dirichlet/Neumann corner is the BEM's least accurate value (the field is
     // singular there for general data). Along a vertical wall u = U(z) is uniform, so
     // dw/dx = du/dz = 0 at the corner: take w from the parabola with zero slope through the
     // next two nodes (uniform spacing), w_c = (4 w_1 - w_2) / 3.
-    w_nodes_(c) = (4.0 * w_nodes_(c1) - w_nodes_(c2)) / 3.0;
+    w(c) = (4.0 * w(c1) - w(c2)) / 3.0;
   }
 }
 

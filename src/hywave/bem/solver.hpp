@@ -126,6 +126,12 @@ class LowerRegionSolver {
   void build_nodes();
   void back_substitute();
   void compute_interface_velocity();
+  /// u from the interface potential phi by the difference stencil, and the corner values of u
+  /// and w (w holds the flux on entry): u at a corner is the wall's prescribed velocity taken
+  /// from `known` ([phi_I; q_W]), or 0 (walls still) when `known` is null.
+  void interface_velocity_from(const Eigen::Ref<const Eigen::VectorXd>& phi,
+                               const Eigen::VectorXd* known, Eigen::VectorXd& u,
+                               Eigen::VectorXd& w) const;
 
   BoundaryMesh mesh_;
   std::vector<Vec2> node_pos_;

@@ -17,13 +17,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-/// The interface meets the end walls, where the flow has no normal velocity: data are continued
-/// evenly across them (index -j is index j), so the filters keep their full window at the ends.
 constexpr double kUnset = 1e300;
 /// Row particles closer than this many spacings to an end wall are left out of the interpolation
 /// to the nodes (their pressure carries the wall corner's bias).
 constexpr double kEndGap = 1.6;
 
+/// The interface meets the end walls, where the flow has no normal velocity: data are continued
+/// evenly across them (index -j is index j), so the filters keep their full window at the ends.
 double mirrored(std::span<const double> in, int i) {
   const int n = static_cast<int>(in.size());
   if (n == 1) return in[0];
@@ -79,25 +79,25 @@ void binomial(std::span<const double> in, int width, std::span<double> out) {
 /// 1 - 1.6e-7 for a wave of 150 nodes per wavelength, 0.99 at 10 nodes, 0.88 at 5 and 0 at the
 /// node-to-node wave.
 void damp_short_waves(std::vector<double>& phi, std::vector<double>& work) {
-  const int n = static_cast<int>(phi.size());
-  work.resize(2 * phi.size());
-  double* d1 = work.data();
-  double* d2 = work.data() + n;
-  const std::span<const double> p(phi);
-  for (int i = 0; i < n; ++i)  // d1 = (I - B) phi
-    d1[i] = phi[i] - 0.25 * (mirrored(p, i - 1) + 2.0 * phi[i] + mirrored(p, i + 1));
-  const std::span<const double> q(d1, n);
-  for (int i = 0; i < n; ++i)  // d2 = (I - B) d1
-    d2[i] = d1[i] - 0.25 * (mirrored(q, i - 1) + 2.0 * d1[i] + mirrored(q, i + 1));
-  for (int i = 0; i < n; ++i) phi[i] -= d2[i];
+  const std::size_t n = phi.size();
+  work.resize(2 * n);
+  const std::span<double> d1(work.data(), n), bd(work.data() + n, n);
+  binomial(phi, 3, bd);
+  for (std::size_t i = 0; i < n; ++i) d1[i] = phi[i] - bd[i];  // (I - B) phi
+  binomial(d1, 3, bd);
+  for (std::size_t i = 0; i < n; ++i) phi[i] -= d1[i] - bd[i];  // phi - (I - B)^2 phi
 }
 
 HybridInterface::HybridInterface(const Case& c)
     : implicit_(c.interface.coupling == "implicit"),
       density_(c.fluid.density),
       gravity_(c.gravity),
-      smoothing_(c.interface.smoothing),
       width_(c.interface.smoothing_width) {
+  const std::string& sm = c.interface.smoothing;
+  filter_ = sm == "running_average" ? running_average
+            : sm == "savitzky_golay" ? savitzky_golay
+            : sm == "binomial"       ? binomial
+                                     : nullptr;  // "none"
   const double l0 = c.spacing, lx = c.channel.length, h = c.channel.depth;
   const double d_bem = c.interface.depth + 0.5 * l0;
   z_bem_ = -d_bem;
@@ -123,7 +123,6 @@ HybridInterface::HybridInterface(const Case& c)
   damp_ = c.interface.short_wave_damping;
   const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
   re_lap_ = ref.re_lap;
-  lap2_ = re_lap_ * re_lap_;
   lap_coef_ = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap);
 }
 
@@ -136,8 +135,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     if (s.kind[i] == Kind::Fluid || s.group[i] != geometry::kInterfaceGroup) continue;
     group_slot_[i] = static_cast<std::int32_t>(group_particles_.size());
     group_particles_.push_back(static_cast<std::uint32_t>(i));
-    if (s.kind[i] == Kind::Wall && s.group[i] == geometry::kInterfaceGroup)
-      row_particles_.push_back(static_cast<std::uint32_t>(i));
+    if (s.kind[i] == Kind::Wall) row_particles_.push_back(static_cast<std::uint32_t>(i));
   }
   std::sort(row_particles_.begin(), row_particles_.end(), [&](std::uint32_t a, std::uint32_t b) {
     return s.position[a].x < s.position[b].x || (s.position[a].x == s.position[b].x && a < b);
@@ -151,16 +149,17 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   const double x0 = node_x_.front(), x1 = node_x_.back();
   sample_of_.clear();
   sample_x_.clear();
-  std::vector<std::pair<double, std::uint32_t>> pts;
+  samples_.clear();
   for (std::size_t k = 0; k < row_particles_.size(); ++k) {
     const double x = row_x_[k];
+    const auto row = static_cast<std::uint32_t>(k);
     if (x < x0 + kEndGap * l0_ || x > x1 - kEndGap * l0_) continue;
-    pts.push_back({x, static_cast<std::uint32_t>(k)});
-    if (x < x0 + (kEndGap + 4.0) * l0_) pts.push_back({2.0 * x0 - x, static_cast<std::uint32_t>(k)});
-    if (x > x1 - (kEndGap + 4.0) * l0_) pts.push_back({2.0 * x1 - x, static_cast<std::uint32_t>(k)});
+    samples_.push_back({x, row});
+    if (x < x0 + (kEndGap + 4.0) * l0_) samples_.push_back({2.0 * x0 - x, row});
+    if (x > x1 - (kEndGap + 4.0) * l0_) samples_.push_back({2.0 * x1 - x, row});
   }
-  std::sort(pts.begin(), pts.end());
-  for (const auto& [x, k] : pts) {
+  std::sort(samples_.begin(), samples_.end());
+  for (const auto& [x, k] : samples_) {
     sample_x_.push_back(x);
     sample_of_.push_back(k);
   }
@@ -175,13 +174,12 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   group_w_.resize(ng);
   group_v_.resize(ng);
   group_v_old_.resize(ng);
-  const double x_lo = node_x_.front(), x_hi = node_x_.back();
   group_rest_.resize(ng);
   group_z_.resize(ng);
   for (std::size_t g = 0; g < ng; ++g) {
     const std::uint32_t i = group_particles_[g];
     const Vec2 p = s.position[i];
-    group_first_[g] = bem::lagrange_cubic_weights(node_x_, std::clamp(p.x, x_lo, x_hi),
+    group_first_[g] = bem::lagrange_cubic_weights(node_x_, std::clamp(p.x, x0, x1),
                                                   group_w_[g].data());
     const auto id = static_cast<std::size_t>(s.id[i]);
     if (id >= rest_z_by_id_.size()) rest_z_by_id_.resize(id + 1, kUnset);
@@ -208,9 +206,7 @@ void HybridInterface::to_nodes(std::span<const double> row_values,
     for (int a = 0; a < m; ++a) v += node_w_[k][a] * sample_values_[node_first_[k] + a];
     nodal_raw_[k] = v;
   }
-  if (smoothing_ == "running_average") running_average(nodal_raw_, width_, nodal);
-  else if (smoothing_ == "savitzky_golay") savitzky_golay(nodal_raw_, width_, nodal);
-  else if (smoothing_ == "binomial") binomial(nodal_raw_, width_, nodal);
+  if (filter_) filter_(nodal_raw_, width_, nodal);
   else nodal = nodal_raw_;
 }
 
@@ -254,12 +250,12 @@ void HybridInterface::begin_step(ParticleSet& s, double dt) {
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     const std::uint32_t i = group_particles_[g];
     group_v_old_[g] = s.velocity[i];
-    s.acceleration[i] = Vec2{0.0, 0.0};
     if (implicit_) {
       // The row keeps v^n in the source (it moved with it); its acceleration to v_ref enters
       // the dummies' pressure (ppe.hpp), the response to the pressure change the PPE operator.
       s.acceleration[i] = (group_v_[g] - group_v_old_[g]) / dt;
     } else {
+      s.acceleration[i] = Vec2{0.0, 0.0};
       s.velocity[i] = group_v_[g];
     }
   }
@@ -278,16 +274,15 @@ void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList&
   coupled_rows_.clear();
   coupled_start_.assign(1, 0);
   coupled_entries_.clear();
-  const double re2 = lap2_;
   const auto& pos = s.position;
   for (std::size_t r = 0; r < sys.particle_of.size(); ++r) {
     const std::uint32_t i = sys.particle_of[r];
     const std::size_t before = coupled_entries_.size();
     for (std::uint32_t j : nl.of(i)) {
+      if (s.kind[j] != Kind::Dummy || group_slot_[j] < 0) continue;
       const Vec2 d = pos[j] - pos[i];
       const double r2 = norm2(d);
-      if (r2 >= re2) continue;
-      if (s.kind[j] != Kind::Dummy || group_slot_[j] < 0) continue;
+      if (r2 >= re_lap_ * re_lap_) continue;
       const double rr = std::sqrt(r2);
       // Dummy pressure P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i) with
       // a_j = (v_j^{n+1} - v_j^n)/dt: row i's source holds -c rho sum_j w a_j.r_ij (ppe.hpp),
@@ -328,7 +323,7 @@ void HybridInterface::finish_step(ParticleSet& s, double dt) {
   if (damp_) damp_short_waves(phi_, damp_work_);
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     const std::uint32_t i = group_particles_[g];
-    // z^n + dt (w - u dz/dx)^{n+1}: the predictor moved it with the old velocity.
+    // z^n + dt w^{n+1} (less the relaxation): the predictor moved it with the old velocity.
     s.position[i].z += dt * (shape_speed(g, group_v_[g]) - shape_speed(g, group_v_old_[g]));
     s.velocity[i] = group_v_[g];
   }

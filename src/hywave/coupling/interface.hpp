@@ -118,9 +118,10 @@ class HybridInterface {
   void solve_velocities(double dt);
 
   bool implicit_;
-  double re_lap_ = 0.0, lap2_ = 0.0, lap_coef_ = 0.0;
+  double re_lap_ = 0.0, lap_coef_ = 0.0;
   double density_, gravity_;
-  std::string smoothing_;
+  /// The filter of interface.smoothing; null for "none".
+  void (*filter_)(std::span<const double>, int, std::span<double>) = nullptr;
   int width_;
   double z_bem_;
   std::unique_ptr<bem::LowerRegionSolver> bem_;
@@ -131,6 +132,7 @@ class HybridInterface {
   // Layout of the present step (rebuilt each step; buffers reused).
   std::vector<std::uint32_t> row_particles_;  // the row's wall particles, by increasing x
   std::vector<double> row_x_, row_rate_;
+  std::vector<std::pair<double, std::uint32_t>> samples_;  // (x, row index), built and sorted
   std::vector<std::uint32_t> sample_of_;      // interpolation samples: row index, x (sorted)
   std::vector<double> sample_x_;
   mutable std::vector<double> sample_values_;

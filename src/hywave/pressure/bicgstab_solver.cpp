@@ -18,20 +18,14 @@ class JacobiBicgstab final : public PressureSolver {
   SolveInfo solve(const LinearOperator& a, std::span<const double> b,
                   std::span<double> x) override {
     const std::size_t n = a.rows();
-    for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_, &inv_diag_}) v->assign(n, 0.0);
-    a.diagonal(inv_diag_);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) inv_diag_[i] = inv_diag_[i] > 0 ? 1.0 / inv_diag_[i] : 1.0;
+    for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_}) v->assign(n, 0.0);
+    jacobi_inverse(a, inv_diag_);
     SolveInfo info;
     const auto dot = [n](const std::vector<double>& u, const std::vector<double>& w) {
       return par::sum(n, [&](std::size_t i) { return u[i] * w[i]; });
     };
-    const double bnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return b[i] * b[i]; }));
-    if (n == 0 || bnorm == 0.0) {
-      for (std::size_t i = 0; i < n; ++i) x[i] = 0.0;
-      info.converged = true;
-      return info;
-    }
+    const double bnorm = rhs_norm_or_zero_solution(b, x, info);
+    if (bnorm == 0.0) return info;
     a.multiply(x, t_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) r_[i] = r0_[i] = b[i] - t_[i];

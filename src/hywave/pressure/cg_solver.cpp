@@ -22,17 +22,11 @@ class JacobiCg final : public PressureSolver {
           "pressure solver cg_jacobi needs a symmetric matrix; the implicit MPS/BEM coupling "
           "makes it unsymmetric: use pressure.solver auto or bicgstab_jacobi");
     const std::size_t n = a.rows();
-    r_.resize(n), z_.resize(n), p_.resize(n), q_.resize(n), inv_diag_.resize(n);
-    a.diagonal(inv_diag_);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) inv_diag_[i] = inv_diag_[i] > 0 ? 1.0 / inv_diag_[i] : 1.0;
+    r_.resize(n), z_.resize(n), p_.resize(n), q_.resize(n);
+    jacobi_inverse(a, inv_diag_);
     SolveInfo info;
-    const double bnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return b[i] * b[i]; }));
-    if (n == 0 || bnorm == 0.0) {
-      for (std::size_t i = 0; i < n; ++i) x[i] = 0.0;
-      info.converged = true;
-      return info;
-    }
+    const double bnorm = rhs_norm_or_zero_solution(b, x, info);
+    if (bnorm == 0.0) return info;
     a.multiply(x, q_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {

@@ -13,15 +13,6 @@ void detect_free_surface(ParticleSet& s, double n0, double beta) {
     s.surface[i] = s.kind[i] != Kind::Dummy && s.number_density[i] < beta * n0;
 }
 
-SourceCoefficients source_coefficients(const PressureParameters& p,
-                                       const mps::ReferenceValues& ref, double dt) {
-  const bool mixed = p.source == "mixed";
-  SourceCoefficients k;
-  k.nd = p.relaxation / (dt * dt) / ref.n0;
-  k.div = mixed ? -(1.0 - p.relaxation) / dt * (mps::kDim / ref.n0) : 0.0;
-  return k;
-}
-
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
                   const PressureParameters& p, double density, double gravity, double dt,
                   PpeSystem& sys) {
@@ -60,7 +51,9 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   const double inv_dt2 = 1.0 / (dt * dt);
   const double compress = p.compressibility * inv_dt2;
   const bool mixed = p.source == "mixed";
-  const SourceCoefficients src = source_coefficients(p, ref, dt);
+  // Source of row i: nd_weight (n*_i - n0) + div_weight sum_j w/r^2 (u_j - u_i).r_ij.
+  const double nd_weight = p.relaxation / (dt * dt) / ref.n0;
+  const double div_weight = mixed ? -(1.0 - p.relaxation) / dt * (mps::kDim / ref.n0) : 0.0;
   const double re_n2 = ref.re_n * ref.re_n;
   const auto& vel = s.velocity;
 #pragma omp parallel for schedule(static)
@@ -96,8 +89,8 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     }
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
-    sys.b[r] = c * density * (gravity * hydro - inertia) + src.nd * (s.number_density[i] - ref.n0) +
-               src.div * div;
+    sys.b[r] = c * density * (gravity * hydro - inertia) + nd_weight * (s.number_density[i] - ref.n0) +
+               div_weight * div;
     sys.x[r] = s.pressure[i];
   }
 }

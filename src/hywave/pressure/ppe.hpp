@@ -44,15 +44,6 @@ struct PpeSystem {
   std::vector<std::uint32_t> particle_of;  ///< row -> particle
 };
 
-/// The source of row i is div * sum_j w(r_ij)/r_ij^2 (u_j - u_i).r_ij + nd * (n*_i - n0), sums
-/// over r_ij < re_n (the divergence part is zero unless source = "mixed").
-struct SourceCoefficients {
-  double div = 0.0;  ///< -(1 - gamma)/dt * d/n0      [1/s]
-  double nd = 0.0;   ///< gamma/dt^2 / n0 (or 1/dt^2/n0) [1/s^2]
-};
-SourceCoefficients source_coefficients(const PressureParameters& p,
-                                       const mps::ReferenceValues& ref, double dt);
-
 /// Assemble the system into `sys`, reusing its buffers; x is seeded with the particles' current
 /// pressure (warm start).
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,

@@ -3,7 +3,10 @@
 
 #include <functional>
 #include <map>
+#include <cmath>
 #include <stdexcept>
+
+#include "hywave/util/parallel.hpp"
 
 namespace hywave::pressure {
 
@@ -31,6 +34,25 @@ class AutoSolver final : public PressureSolver {
   std::unique_ptr<PressureSolver> cg_, bicgstab_;
 };
 }  // namespace
+
+void jacobi_inverse(const LinearOperator& a, std::vector<double>& inv_diag) {
+  const std::size_t n = a.rows();
+  inv_diag.resize(n);
+  a.diagonal(inv_diag);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) inv_diag[i] = inv_diag[i] > 0 ? 1.0 / inv_diag[i] : 1.0;
+}
+
+double rhs_norm_or_zero_solution(std::span<const double> b, std::span<double> x, SolveInfo& info) {
+  const std::size_t n = b.size();
+  const double bnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return b[i] * b[i]; }));
+  if (n == 0 || bnorm == 0.0) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = 0.0;
+    info.converged = true;
+    return 0.0;
+  }
+  return bnorm;
+}
 
 std::unique_ptr<PressureSolver> make_auto_solver(double tolerance, int max_iterations) {
   return std::make_unique<AutoSolver>(tolerance, max_iterations);

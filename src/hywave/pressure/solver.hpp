@@ -28,6 +28,11 @@ class PressureSolver {
   virtual std::string name() const = 0;
 };
 
+/// Shared by the Krylov solvers: inv_diag = 1 / diag(A) (1 where the diagonal is not positive).
+void jacobi_inverse(const LinearOperator& a, std::vector<double>& inv_diag);
+/// ||b||; when it is 0 (or A is empty) sets x = 0 and info to converged and returns 0.
+double rhs_norm_or_zero_solution(std::span<const double> b, std::span<double> x, SolveInfo& info);
+
 /// Names accepted by make_pressure_solver (the case key pressure.solver).
 std::vector<std::string> pressure_solver_names();
 

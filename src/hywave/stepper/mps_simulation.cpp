@@ -87,10 +87,6 @@ void MpsSimulation::refresh_neighbors() {
 void MpsSimulation::move_solids(double dt) {
   ParticleSet& s = particles_;
   const std::size_t n = s.size();
-  // Keep the old velocities of the moving solids in `acceleration` for the difference below.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.kind[i] != Kind::Fluid && s.group[i] != geometry::kFixed) s.acceleration[i] = s.velocity[i];
   const double w_plunger =
       plunger_ ? (plunger_->displacement(time_ + dt) - plunger_->displacement(time_)) / dt : 0.0;
 #pragma omp parallel for schedule(static)
@@ -98,10 +94,11 @@ void MpsSimulation::move_solids(double dt) {
     if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed ||
         s.group[i] == geometry::kInterfaceGroup)
       continue;
+    const Vec2 old = s.velocity[i];
     if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
     // A prescribed wall's acceleration enters the pressure its dummies show to the fluid
     // (ppe.hpp).
-    s.acceleration[i] = (s.velocity[i] - s.acceleration[i]) / dt;
+    s.acceleration[i] = (s.velocity[i] - old) / dt;
     s.position[i] += s.velocity[i] * dt;
   }
   // The interface row moves with the lower region (seed eq. 4, Fig. 3; coupling/interface.hpp).
@@ -200,6 +197,9 @@ std::size_t MpsSimulation::remove_lost_particles() {
   lost_flag_.assign(n, 0);
   std::size_t lost = 0;
   std::size_t first = n;
+  // A moving solid (interface row, wave maker) beyond the domain's own size outside it means its
+  // motion has gone unstable; say so rather than let the neighbour grid grow without bound.
+  const double wx = domain_.x_max - domain_.x_min, wz = domain_.z_max - domain_.z_min;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 r = s.position[i];
     const bool bad = !is_finite(r) || !is_finite(s.velocity[i]);
@@ -209,10 +209,6 @@ std::size_t MpsSimulation::remove_lost_particles() {
       if (bad)
         throw SimulationError(fmt::format("{} particle {} has a non-finite state at t = {:.6g} s",
                                           kind_name(s.kind[i]), s.id[i], time_));
-      // A moving solid (interface row, wave maker) far outside the domain (beyond the domain's
-      // own size) means its motion has gone unstable; say so rather than let the neighbour
-      // grid grow without bound.
-      const double wx = domain_.x_max - domain_.x_min, wz = domain_.z_max - domain_.z_min;
       const bool far = r.x < domain_.x_min - wx || r.x > domain_.x_max + wx ||
                        r.z < domain_.z_min - wz || r.z > domain_.z_max + wz;
       if (far)
