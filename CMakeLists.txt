@@ -26,6 +26,22 @@ target_include_directories(hywave_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(hywave_core PUBLIC HYWAVE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(hywave_core PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp)
 target_compile_options(hywave_core PRIVATE -Wall -Wextra -Wpedantic)
+
+# hypre (Debian's libhypre-dev, MPI-based) for the algebraic multigrid pressure preconditioner.
+# Optional: without it the *_amg pressure solvers are refused with a message.
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+find_library(HYPRE_LIBRARY HYPRE)
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
+if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPI_CXX_FOUND)
+  message(STATUS "hypre: ${HYPRE_LIBRARY} (AMG pressure solvers enabled)")
+  target_include_directories(hywave_core PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_compile_definitions(hywave_core PRIVATE HYWAVE_HAVE_HYPRE OMPI_SKIP_MPICXX)
+  target_link_libraries(hywave_core PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
+else()
+  message(WARNING "hypre or MPI not found: the AMG pressure solvers are disabled "
+                  "(apt-get install libhypre-dev libopenmpi-dev)")
+endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(hywave_core PRIVATE -O3)
 endif()

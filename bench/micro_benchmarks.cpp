@@ -176,16 +176,23 @@ void BM_PpeAssembly(benchmark::State& state) {
   state.counters["nonzeros_per_row"] = double(sys.a.val.size()) / double(sys.a.rows);
 }
 
-/// The PPE solve with the registry's Jacobi-preconditioned conjugate gradients at the case's
-/// tolerance, warm-started from the previous step's pressure as the stepper does.
-void BM_PpeSolveCgJacobi(benchmark::State& state) {
+/// The PPE solve with one of the registry's solvers (cg_jacobi, cg_amg) at the case's tolerance,
+/// warm-started from the previous step's pressure as the stepper does. The AMG solver's time
+/// includes its set-up (hierarchy built on this step's matrix), which a run pays every step.
+void BM_PpeSolve(benchmark::State& state, const char* solver_name) {
+  if (std::string(solver_name).ends_with("_amg") && !pressure::amg_available()) {
+    state.SkipWithError("built without hypre");
+    return;
+  }
   PpeCase* pp = prepared(state, [&]() -> PpeCase& { return ppe_case(state.range(0)); });
   if (!pp) return;
   const DamBreak& d = dam_break(state.range(0));  // made by ppe_case
   PpeCase& p = *pp;
   const Case& c = d.c;
   auto solver =
-      pressure::make_pressure_solver("cg_jacobi", c.pressure.tolerance, c.pressure.max_iterations);
+      pressure::make_pressure_solver(solver_name, {.tolerance = c.pressure.tolerance,
+                                                   .max_iterations = c.pressure.max_iterations,
+                                                   .amg_min_rows = 0});
   // One untimed solve sizes the solver's work vectors, which a run keeps between steps.
   std::vector<double> x = p.warm_start;
   pressure::SolveInfo info = solver->solve(p.system.a, p.system.b, x);
@@ -240,7 +247,8 @@ LowerRegion& lower_region(long interface_elements) {
   constexpr double lx = 5.0, h = 0.5, d = 0.15;
   const double l0 = lx / double(interface_elements);
   auto r = std::make_unique<LowerRegion>();
-  r->solver = std::make_unique<bem::LowerRegionSolver>(coupling::channel_lower_region(lx, h, d, l0));
+  r->solver =
+      std::make_unique<bem::LowerRegionSolver>(coupling::channel_lower_region(lx, h, d, l0));
   const Eigen::VectorXd& x = r->solver->interface_x();
   const double k = 3.0 * bem::kPi / lx;
   r->phi = (k * x.array()).cos().matrix();
@@ -300,7 +308,8 @@ void bem_sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_NeighborRebuild)->Apply(mps_sizes);
 BENCHMARK(BM_PpeAssembly)->Apply(mps_sizes);
-BENCHMARK(BM_PpeSolveCgJacobi)->Apply(mps_sizes);
+BENCHMARK_CAPTURE(BM_PpeSolve, cg_jacobi, "cg_jacobi")->Apply(mps_sizes);
+BENCHMARK_CAPTURE(BM_PpeSolve, cg_amg, "cg_amg")->Apply(mps_sizes);
 BENCHMARK(BM_MpsStep)->Apply(mps_sizes);
 BENCHMARK(BM_BemSolve)->Apply(bem_sizes);
 BENCHMARK(BM_BemVelocityResponse)->Apply(bem_sizes);

@@ -261,7 +261,7 @@ TEST(CaseLoaderErrors, BadEnum) {
   expect_error(edited("  negative: allow", "  negative: zero"),
                {"case.yaml", 7, "pressure.negative", "expected one of: clamp, allow"});
   expect_error(edited("  negative: allow", "  solver: magic"),
-               {"case.yaml", 7, "pressure.solver", "expected one of: auto, bicgstab_jacobi, cg_jacobi"});
+               {"case.yaml", 7, "pressure.solver", "expected one of: auto, bicgstab_amg, bicgstab_jacobi, cg_amg, cg_jacobi"});
   expect_error(edited("kind: front}", "kind: speed}"),
                {"case.yaml", 23, "probes[2].kind", "expected one of: pressure, elevation, front"});
 }
@@ -464,7 +464,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 83u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 85u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {

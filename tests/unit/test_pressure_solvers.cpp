@@ -2,7 +2,9 @@
 // implicit MPS/BEM coupling is made of.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -41,7 +43,8 @@ double residual(const pressure::LinearOperator& a, const std::vector<double>& b,
   std::vector<double> ax(b.size());
   a.multiply(x, ax);
   double r = 0.0, nb = 0.0;
-  for (std::size_t i = 0; i < b.size(); ++i) r += (b[i] - ax[i]) * (b[i] - ax[i]), nb += b[i] * b[i];
+  for (std::size_t i = 0; i < b.size(); ++i)
+    r += (b[i] - ax[i]) * (b[i] - ax[i]), nb += b[i] * b[i];
   return std::sqrt(r / nb);
 }
 }  // namespace
@@ -51,11 +54,13 @@ TEST(PressureSolvers, BicgstabSolvesAnUnsymmetricSystemAndCgRefusesIt) {
   TestOperator a(n, true);
   std::vector<double> b(n), x(n, 0.0);
   for (int i = 0; i < n; ++i) b[i] = std::sin(0.1 * i) + 0.3;
-  auto bicg = pressure::make_pressure_solver("bicgstab_jacobi", 1e-10, 1000);
+  auto bicg = pressure::make_pressure_solver(
+      "bicgstab_jacobi", {.tolerance = 1e-10, .max_iterations = 1000, .amg_min_rows = 0});
   const auto info = bicg->solve(a, b, x);
   EXPECT_TRUE(info.converged);
   EXPECT_LT(residual(a, b, x), 1e-9);
-  auto cg = pressure::make_pressure_solver("cg_jacobi", 1e-10, 1000);
+  auto cg = pressure::make_pressure_solver(
+      "cg_jacobi", {.tolerance = 1e-10, .max_iterations = 1000, .amg_min_rows = 0});
   EXPECT_THROW(cg->solve(a, b, x), std::invalid_argument);
 }
 
@@ -64,10 +69,145 @@ TEST(PressureSolvers, AutoPicksByTheOperatorsSymmetry) {
   for (bool unsym : {false, true}) {
     TestOperator a(n, unsym);
     std::vector<double> b(n, 1.0), x(n, 0.0);
-    auto solver = pressure::make_pressure_solver("auto", 1e-10, 1000);
+    auto solver = pressure::make_pressure_solver(
+        "auto", {.tolerance = 1e-10, .max_iterations = 1000, .amg_min_rows = 0});
     EXPECT_TRUE(solver->solve(a, b, x).converged);
     EXPECT_LT(residual(a, b, x), 1e-9);
   }
+}
+
+namespace {
+/// The five-point Laplacian on an m x m grid with Dirichlet boundaries (SPD), plus a small
+/// diagonal shift, as CSR: a pressure matrix in miniature.
+pressure::CsrMatrix grid_laplacian(int m) {
+  pressure::CsrMatrix a;
+  a.rows = std::size_t(m) * m;
+  a.row_start.push_back(0);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const auto add = [&](int ii, int jj, double v) {
+        if (ii < 0 || jj < 0 || ii >= m || jj >= m) return;
+        a.col.push_back(std::uint32_t(ii * m + jj));
+        a.val.push_back(v);
+      };
+      add(i - 1, j, -1.0), add(i, j - 1, -1.0), add(i, j, 4.0 + 1e-6), add(i, j + 1, -1.0),
+          add(i + 1, j, -1.0);
+      a.row_start.push_back(std::uint32_t(a.col.size()));
+    }
+  return a;
+}
+}  // namespace
+
+TEST(PressureSolvers, AmgPreconditioningKeepsTheIterationCountSmall) {
+  if (!pressure::amg_available()) GTEST_SKIP() << "built without hypre";
+  // Jacobi-CG needs O(m) iterations on the m x m Laplacian; one AMG V-cycle per iteration makes
+  // the count nearly independent of m. Both must reach the same solution.
+  for (int m : {40, 120}) {
+    const pressure::CsrMatrix a = grid_laplacian(m);
+    const pressure::CsrOperator op(a);
+    std::vector<double> b(a.rows);
+    for (std::size_t i = 0; i < a.rows; ++i) b[i] = std::sin(0.37 * double(i)) + 0.5;
+    std::vector<double> xj(a.rows, 0.0), xa(a.rows, 0.0), xb(a.rows, 0.0);
+    const auto jac =
+        pressure::make_pressure_solver(
+            "cg_jacobi", {.tolerance = 1e-10, .max_iterations = 5000, .amg_min_rows = 0})
+            ->solve(op, b, xj);
+    const auto amg = pressure::make_pressure_solver(
+                         "cg_amg", {.tolerance = 1e-10, .max_iterations = 5000, .amg_min_rows = 0})
+                         ->solve(op, b, xa);
+    const auto bic =
+        pressure::make_pressure_solver(
+            "bicgstab_amg", {.tolerance = 1e-10, .max_iterations = 5000, .amg_min_rows = 0})
+            ->solve(op, b, xb);
+    ASSERT_TRUE(jac.converged && amg.converged && bic.converged);
+    EXPECT_LT(residual(op, b, xa), 1e-9);
+    EXPECT_LT(residual(op, b, xb), 1e-9);
+    EXPECT_LT(amg.iterations, 25) << "m = " << m;
+    EXPECT_GT(jac.iterations, 4 * amg.iterations) << "m = " << m;
+    double dmax = 0.0;
+    for (std::size_t i = 0; i < a.rows; ++i) dmax = std::max(dmax, std::abs(xa[i] - xj[i]));
+    EXPECT_LT(dmax, 1e-6);
+  }
+}
+
+TEST(PressureSolvers, AutoTakesAmgFromItsSizeThresholdOn) {
+  if (!pressure::amg_available()) GTEST_SKIP() << "built without hypre";
+  const pressure::CsrMatrix a = grid_laplacian(100);
+  const pressure::CsrOperator op(a);
+  std::vector<double> b(a.rows, 1.0);
+  const auto iterations = [&](const char* name, long min_rows) {
+    std::vector<double> x(a.rows, 0.0);
+    return pressure::make_pressure_solver(
+               name, {.tolerance = 1e-10, .max_iterations = 5000, .amg_min_rows = min_rows})
+        ->solve(op, b, x)
+        .iterations;
+  };
+  EXPECT_EQ(iterations("auto", 10000), iterations("cg_amg", 0));     // 10^4 rows: AMG
+  EXPECT_EQ(iterations("auto", 10001), iterations("cg_jacobi", 0));  // below the threshold
+}
+
+TEST(PressureSolvers, AReusedAmgHierarchyFollowsRowsByTheirKeys) {
+  if (!pressure::amg_available()) GTEST_SKIP() << "built without hypre";
+  // Solve 1 sets up the hierarchy on the m x m grid with key = grid index. Solve 2 gets the same
+  // grid with rows in reverse order, the rows of the top two grid lines removed (now
+  // Dirichlet, as particles that became free surface: 2.5 % of the rows) and
+  // slightly different weights: reusing the hierarchy through the keys must still converge in
+  // about as many iterations as a fresh set-up; a wrong row map would not.
+  const int m = 80;
+  const pressure::CsrMatrix a1 = grid_laplacian(m);
+  std::vector<std::int64_t> keys1(a1.rows);
+  for (std::size_t i = 0; i < a1.rows; ++i) keys1[i] = std::int64_t(i);
+  std::vector<std::int64_t> keys2;
+  for (std::int64_t k = std::int64_t(a1.rows) - 1; k >= 0; --k)
+    if (k < std::int64_t(m) * (m - 2)) keys2.push_back(k);
+  std::vector<std::int32_t> row_of(a1.rows, -1);
+  for (std::size_t r = 0; r < keys2.size(); ++r) row_of[keys2[r]] = std::int32_t(r);
+  pressure::CsrMatrix a2;
+  a2.rows = keys2.size();
+  a2.row_start.push_back(0);
+  for (std::int64_t k : keys2) {
+    // Edge weights 1 +- 2 % (symmetric in the two rows), the diagonal changed by as much: the
+    // matrix of particles that have moved a little.
+    std::size_t diag = 0;
+    double shift = 0.0;
+    for (auto e = a1.row_start[k]; e < a1.row_start[k + 1]; ++e) {
+      const std::int64_t j = a1.col[e];
+      if (j == k) diag = a2.val.size();
+      const double dw = j == k ? 0.0 : 0.02 * std::sin(double(j + k));
+      shift += dw;
+      const std::int32_t c = row_of[j];
+      if (c < 0) continue;
+      a2.col.push_back(std::uint32_t(c));
+      a2.val.push_back(a1.val[e] - dw);
+    }
+    a2.val[diag] += shift;
+    a2.row_start.push_back(std::uint32_t(a2.col.size()));
+  }
+  const pressure::SolverOptions o{.tolerance = 1e-10, .max_iterations = 5000, .amg_reuse = 8};
+  auto reused = pressure::make_pressure_solver("cg_amg", o);
+  std::vector<double> b1(a1.rows, 1.0), x1(a1.rows, 0.0), b2(a2.rows), x2(a2.rows, 0.0);
+  for (std::size_t r = 0; r < a2.rows; ++r) b2[r] = std::cos(0.01 * double(keys2[r]));
+  ASSERT_TRUE(reused->solve(pressure::CsrOperator(a1, true, keys1), b1, x1).converged);
+  const pressure::CsrOperator op2(a2, true, keys2);
+  const auto second = reused->solve(op2, b2, x2);
+  ASSERT_TRUE(second.converged);
+  EXPECT_LT(residual(op2, b2, x2), 1e-9);
+  std::vector<double> x3(a2.rows, 0.0);
+  const auto fresh = pressure::make_pressure_solver("cg_amg", o)->solve(op2, b2, x3);
+  EXPECT_LE(second.iterations, 2 * fresh.iterations + 2);
+  std::vector<double> x4(a2.rows, 0.0);
+  const auto jacobi = pressure::make_pressure_solver("cg_jacobi", o)->solve(op2, b2, x4);
+  EXPECT_GT(jacobi.iterations, 3 * second.iterations);
+}
+
+TEST(PressureSolvers, AmgRefusesAnOperatorWithoutASparseMatrix) {
+  if (!pressure::amg_available()) GTEST_SKIP() << "built without hypre";
+  TestOperator a(50, false);
+  std::vector<double> b(50, 1.0), x(50, 0.0);
+  EXPECT_THROW(pressure::make_pressure_solver(
+                   "cg_amg", {.tolerance = 1e-10, .max_iterations = 100, .amg_min_rows = 0})
+                   ->solve(a, b, x),
+               std::invalid_argument);
 }
 
 TEST(BemResponse, FluxOperatorIsTheLinearMapOfTheSolve) {

@@ -133,6 +133,8 @@ void read_pressure(MapReader& r, PressureParameters& p) {
   p.source = r.choice("source", p.source, kPressureSources);
   p.tolerance = r.number("tolerance", p.tolerance, between(0.0, false, 0.1, false));
   p.max_iterations = r.integer("max_iterations", p.max_iterations, 1);
+  p.amg_min_rows = r.integer("amg_min_rows", p.amg_min_rows, 0);
+  p.amg_reuse = r.integer("amg_reuse", p.amg_reuse, 1);
   p.relaxation = r.number("relaxation", p.relaxation, between(0.0, false, 1.0, true));
   p.compressibility = r.number("compressibility", p.compressibility, at_least(0.0));
   p.negative = r.choice("negative", p.negative, kNegativePressure);
@@ -339,10 +341,15 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                                       format_number(c.channel.depth)));
   }
   if (!root.dry_run() && c.hybrid && c.interface.coupling == "implicit" &&
-      c.pressure.solver == "cg_jacobi")
-    root.fail("pressure", "pressure.solver cg_jacobi needs a symmetric matrix, which the implicit "
-                          "MPS/BEM coupling (interface.coupling = implicit) does not give; use "
-                          "auto or bicgstab_jacobi");
+      c.pressure.solver.starts_with("cg_"))
+    root.fail("pressure", fmt::format("pressure.solver {} needs a symmetric matrix, which the "
+                                      "implicit MPS/BEM coupling (interface.coupling = implicit) "
+                                      "does not give; use auto or bicgstab_{}",
+                                      c.pressure.solver, c.pressure.solver.substr(3)));
+  if (!root.dry_run() && c.pressure.solver.ends_with("_amg") && !pressure::amg_available())
+    root.fail("pressure", fmt::format("pressure.solver {} needs hypre, which this hywave was "
+                                      "built without: install libhypre-dev (make deps does) and "
+                                      "rebuild", c.pressure.solver));
   if (!root.dry_run() && c.channel.enabled) {
     const double bottom = c.hybrid ? c.interface.depth : c.channel.depth;
     if (c.channel.standing_amplitude > 0.5 * bottom)
@@ -553,6 +560,8 @@ std::string resolved_case_yaml(const Case& c) {
   emit_name(out, "source", c.pressure.source);
   emit_number(out, "tolerance", c.pressure.tolerance);
   out << YAML::Key << "max_iterations" << YAML::Value << c.pressure.max_iterations;
+  out << YAML::Key << "amg_min_rows" << YAML::Value << c.pressure.amg_min_rows;
+  out << YAML::Key << "amg_reuse" << YAML::Value << c.pressure.amg_reuse;
   emit_number(out, "relaxation", c.pressure.relaxation);
   emit_number(out, "compressibility", c.pressure.compressibility);
   emit_name(out, "negative", c.pressure.negative);

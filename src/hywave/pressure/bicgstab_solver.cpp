@@ -1,6 +1,7 @@
-// Right-preconditioned BiCGSTAB (van der Vorst 1992, Algorithm "Bi-CGSTAB") with the Jacobi
-// preconditioner, for the unsymmetric PPE of an implicitly coupled hybrid run. Work vectors are
-// kept between calls; all reductions are reproducible for a given thread count.
+// Right-preconditioned BiCGSTAB (van der Vorst 1992, Algorithm "Bi-CGSTAB") with any
+// preconditioner (Jacobi or AMG, preconditioner.hpp), for the unsymmetric PPE of an implicitly
+// coupled hybrid run. Work vectors are kept between calls; all reductions are reproducible for a
+// given thread count.
 #include <cmath>
 
 #include "hywave/pressure/solver.hpp"
@@ -10,22 +11,23 @@ namespace hywave::pressure {
 
 namespace {
 
-class JacobiBicgstab final : public PressureSolver {
+class Bicgstab final : public PressureSolver {
  public:
-  JacobiBicgstab(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
-  std::string name() const override { return "bicgstab_jacobi"; }
+  Bicgstab(double tol, int max_it, std::unique_ptr<Preconditioner> m)
+      : tol_(tol), max_it_(max_it), m_(std::move(m)) {}
+  std::string name() const override { return "bicgstab_" + m_->name(); }
 
   SolveInfo solve(const LinearOperator& a, std::span<const double> b,
                   std::span<double> x) override {
     const std::size_t n = a.rows();
     for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_}) v->assign(n, 0.0);
-    jacobi_inverse(a, inv_diag_);
     SolveInfo info;
     const auto dot = [n](const std::vector<double>& u, const std::vector<double>& w) {
       return par::sum(n, [&](std::size_t i) { return u[i] * w[i]; });
     };
     const double bnorm = rhs_norm_or_zero_solution(b, x, info);
     if (bnorm == 0.0) return info;
+    m_->setup(a);
     a.multiply(x, t_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) r_[i] = r0_[i] = b[i] - t_[i];
@@ -38,10 +40,8 @@ class JacobiBicgstab final : public PressureSolver {
       const double beta = (rho_new / rho) * (alpha / omega);
       rho = rho_new;
 #pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        p_[i] = r_[i] + beta * (p_[i] - omega * v_[i]);
-        y_[i] = inv_diag_[i] * p_[i];
-      }
+      for (std::size_t i = 0; i < n; ++i) p_[i] = r_[i] + beta * (p_[i] - omega * v_[i]);
+      m_->apply(p_, y_);
       a.multiply(y_, v_);
       const double r0v = dot(r0_, v_);
       if (!(std::abs(r0v) > 0.0)) break;
@@ -56,8 +56,7 @@ class JacobiBicgstab final : public PressureSolver {
         rnorm = snorm;
         break;
       }
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) z_[i] = inv_diag_[i] * s_[i];
+      m_->apply(s_, z_);
       a.multiply(z_, t_);
       const double tt = dot(t_, t_);
       omega = tt > 0.0 ? dot(t_, s_) / tt : 0.0;
@@ -78,13 +77,15 @@ class JacobiBicgstab final : public PressureSolver {
  private:
   double tol_;
   int max_it_;
-  std::vector<double> r_, r0_, p_, v_, s_, t_, y_, z_, inv_diag_;
+  std::unique_ptr<Preconditioner> m_;
+  std::vector<double> r_, r0_, p_, v_, s_, t_, y_, z_;
 };
 
 }  // namespace
 
-std::unique_ptr<PressureSolver> make_jacobi_bicgstab(double tolerance, int max_iterations) {
-  return std::make_unique<JacobiBicgstab>(tolerance, max_iterations);
+std::unique_ptr<PressureSolver> make_bicgstab(double tolerance, int max_iterations,
+                                              std::unique_ptr<Preconditioner> m) {
+  return std::make_unique<Bicgstab>(tolerance, max_iterations, std::move(m));
 }
 
 }  // namespace hywave::pressure

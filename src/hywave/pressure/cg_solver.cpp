@@ -1,5 +1,6 @@
-// Preconditioned conjugate gradients (Hestenes & Stiefel 1952) with the Jacobi (diagonal)
-// preconditioner. Work vectors are kept between calls; all reductions are reproducible.
+// Preconditioned conjugate gradients (Hestenes & Stiefel 1952) with any symmetric positive
+// definite preconditioner (Jacobi or AMG, preconditioner.hpp). Work vectors are kept between
+// calls; all reductions are reproducible for a given thread count.
 #include <cmath>
 #include <stdexcept>
 
@@ -10,30 +11,32 @@ namespace hywave::pressure {
 
 namespace {
 
-class JacobiCg final : public PressureSolver {
+class Cg final : public PressureSolver {
  public:
-  JacobiCg(double tol, int max_it) : tol_(tol), max_it_(max_it) {}
-  std::string name() const override { return "cg_jacobi"; }
+  Cg(double tol, int max_it, std::unique_ptr<Preconditioner> m)
+      : tol_(tol), max_it_(max_it), m_(std::move(m)) {}
+  std::string name() const override { return "cg_" + m_->name(); }
 
   SolveInfo solve(const LinearOperator& a, std::span<const double> b,
                   std::span<double> x) override {
     if (!a.symmetric())
       throw std::invalid_argument(
-          "pressure solver cg_jacobi needs a symmetric matrix; the implicit MPS/BEM coupling "
-          "makes it unsymmetric: use pressure.solver auto or bicgstab_jacobi");
+          "pressure solver " + name() +
+          " needs a symmetric matrix; the implicit MPS/BEM "
+          "coupling makes it unsymmetric: use pressure.solver auto or bicgstab_" +
+          m_->name());
     const std::size_t n = a.rows();
     r_.resize(n), z_.resize(n), p_.resize(n), q_.resize(n);
-    jacobi_inverse(a, inv_diag_);
     SolveInfo info;
     const double bnorm = rhs_norm_or_zero_solution(b, x, info);
     if (bnorm == 0.0) return info;
+    m_->setup(a);
     a.multiply(x, q_);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      r_[i] = b[i] - q_[i];
-      z_[i] = inv_diag_[i] * r_[i];
-      p_[i] = z_[i];
-    }
+    for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - q_[i];
+    m_->apply(r_, z_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i];
     double rz = par::sum(n, [&](std::size_t i) { return r_[i] * z_[i]; });
     double rnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return r_[i] * r_[i]; }));
     int it = 0;
@@ -46,8 +49,8 @@ class JacobiCg final : public PressureSolver {
       for (std::size_t i = 0; i < n; ++i) {
         x[i] += alpha * p_[i];
         r_[i] -= alpha * q_[i];
-        z_[i] = inv_diag_[i] * r_[i];
       }
+      m_->apply(r_, z_);
       const double rz_new = par::sum(n, [&](std::size_t i) { return r_[i] * z_[i]; });
       rnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return r_[i] * r_[i]; }));
       const double beta = rz_new / rz;
@@ -65,13 +68,15 @@ class JacobiCg final : public PressureSolver {
  private:
   double tol_;
   int max_it_;
-  std::vector<double> r_, z_, p_, q_, inv_diag_;
+  std::unique_ptr<Preconditioner> m_;
+  std::vector<double> r_, z_, p_, q_;
 };
 
 }  // namespace
 
-std::unique_ptr<PressureSolver> make_jacobi_cg(double tolerance, int max_iterations) {
-  return std::make_unique<JacobiCg>(tolerance, max_iterations);
+std::unique_ptr<PressureSolver> make_cg(double tolerance, int max_iterations,
+                                        std::unique_ptr<Preconditioner> m) {
+  return std::make_unique<Cg>(tolerance, max_iterations, std::move(m));
 }
 
 }  // namespace hywave::pressure

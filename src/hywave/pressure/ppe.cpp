@@ -25,6 +25,8 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     if (unknown) sys.particle_of.push_back(static_cast<std::uint32_t>(i));
   }
   const std::size_t rows = sys.particle_of.size();
+  sys.row_id.resize(rows);
+  for (std::size_t r = 0; r < rows; ++r) sys.row_id[r] = s.id[sys.particle_of[r]];
   CsrMatrix& a = sys.a;
   a.rows = rows;
   a.row_start.resize(rows + 1);
@@ -64,7 +66,8 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     double sum_w = 0.0;
     double hydro = 0.0;
     double inertia = 0.0;  // sum_j w a_j.(r_j - r_i) over dummies of accelerating walls
-    double div = 0.0;  // sum_j (u_j - u_i).r_ij / r^2 w, over all kinds (dummies carry wall velocity)
+    double div =
+        0.0;  // sum_j (u_j - u_i).r_ij / r^2 w, over all kinds (dummies carry wall velocity)
     for (std::uint32_t j : nl.of(i)) {
       const Vec2 d = pos[j] - pos[i];
       const double r2 = norm2(d);
@@ -89,8 +92,8 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     }
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
-    sys.b[r] = c * density * (gravity * hydro - inertia) + nd_weight * (s.number_density[i] - ref.n0) +
-               div_weight * div;
+    sys.b[r] = c * density * (gravity * hydro - inertia) +
+               nd_weight * (s.number_density[i] - ref.n0) + div_weight * div;
     sys.x[r] = s.pressure[i];
   }
 }

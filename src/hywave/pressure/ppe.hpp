@@ -38,10 +38,11 @@ void detect_free_surface(ParticleSet& s, double n0, double beta);
 
 struct PpeSystem {
   CsrMatrix a;
-  std::vector<double> b;                 ///< right-hand side [1/s^2]
-  std::vector<double> x;                 ///< solution / initial guess [Pa]
-  std::vector<std::int32_t> row_of;      ///< particle -> row, -1 if no unknown
+  std::vector<double> b;                   ///< right-hand side [1/s^2]
+  std::vector<double> x;                   ///< solution / initial guess [Pa]
+  std::vector<std::int32_t> row_of;        ///< particle -> row, -1 if no unknown
   std::vector<std::uint32_t> particle_of;  ///< row -> particle
+  std::vector<std::int64_t> row_id;        ///< row -> the particle's stable id (ParticleSet::id)
 };
 
 /// Assemble the system into `sys`, reusing its buffers; x is seeded with the particles' current

@@ -1,9 +1,9 @@
 // Name registry of the pressure solvers.
 #include "hywave/pressure/solver.hpp"
 
+#include <cmath>
 #include <functional>
 #include <map>
-#include <cmath>
 #include <stdexcept>
 
 #include "hywave/util/parallel.hpp"
@@ -11,37 +11,52 @@
 namespace hywave::pressure {
 
 namespace {
-using Factory = std::function<std::unique_ptr<PressureSolver>(double, int)>;
-const std::map<std::string, Factory>& registry() {
-  static const std::map<std::string, Factory> r = {
-      {"auto", make_auto_solver},
-      {"cg_jacobi", make_jacobi_cg},
-      {"bicgstab_jacobi", make_jacobi_bicgstab},
-  };
-  return r;
-}
+
 class AutoSolver final : public PressureSolver {
  public:
-  AutoSolver(double tol, int max_it)
-      : cg_(make_jacobi_cg(tol, max_it)), bicgstab_(make_jacobi_bicgstab(tol, max_it)) {}
+  explicit AutoSolver(const SolverOptions& o) : o_(o) {}
   std::string name() const override { return "auto"; }
   SolveInfo solve(const LinearOperator& a, std::span<const double> b,
                   std::span<double> x) override {
-    return a.symmetric() ? cg_->solve(a, b, x) : bicgstab_->solve(a, b, x);
+    const bool amg = amg_available() && a.sparse_part() != nullptr &&
+                     static_cast<long>(a.rows()) >= o_.amg_min_rows;
+    const int k = (a.symmetric() ? 0 : 1) + (amg ? 2 : 0);
+    if (!solvers_[k]) {  // made on first use: the AMG ones start MPI and hypre
+      auto m = amg ? make_amg_preconditioner(o_.amg_reuse) : make_jacobi_preconditioner();
+      solvers_[k] = a.symmetric() ? make_cg(o_.tolerance, o_.max_iterations, std::move(m))
+                                  : make_bicgstab(o_.tolerance, o_.max_iterations, std::move(m));
+    }
+    return solvers_[k]->solve(a, b, x);
   }
 
  private:
-  std::unique_ptr<PressureSolver> cg_, bicgstab_;
+  SolverOptions o_;
+  std::unique_ptr<PressureSolver> solvers_[4];  // cg/bicgstab x jacobi/amg
 };
-}  // namespace
 
-void jacobi_inverse(const LinearOperator& a, std::vector<double>& inv_diag) {
-  const std::size_t n = a.rows();
-  inv_diag.resize(n);
-  a.diagonal(inv_diag);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) inv_diag[i] = inv_diag[i] > 0 ? 1.0 / inv_diag[i] : 1.0;
+using Factory = std::function<std::unique_ptr<PressureSolver>(const SolverOptions&)>;
+const std::map<std::string, Factory>& registry() {
+  using O = const SolverOptions&;
+  static const std::map<std::string, Factory> r = {
+      {"auto", [](O o) { return std::make_unique<AutoSolver>(o); }},
+      {"cg_jacobi",
+       [](O o) { return make_cg(o.tolerance, o.max_iterations, make_jacobi_preconditioner()); }},
+      {"bicgstab_jacobi",
+       [](O o) {
+         return make_bicgstab(o.tolerance, o.max_iterations, make_jacobi_preconditioner());
+       }},
+      {"cg_amg",
+       [](O o) {
+         return make_cg(o.tolerance, o.max_iterations, make_amg_preconditioner(o.amg_reuse));
+       }},
+      {"bicgstab_amg",
+       [](O o) {
+         return make_bicgstab(o.tolerance, o.max_iterations, make_amg_preconditioner(o.amg_reuse));
+       }},
+  };
+  return r;
 }
+}  // namespace
 
 double rhs_norm_or_zero_solution(std::span<const double> b, std::span<double> x, SolveInfo& info) {
   const std::size_t n = b.size();
@@ -54,21 +69,17 @@ double rhs_norm_or_zero_solution(std::span<const double> b, std::span<double> x,
   return bnorm;
 }
 
-std::unique_ptr<PressureSolver> make_auto_solver(double tolerance, int max_iterations) {
-  return std::make_unique<AutoSolver>(tolerance, max_iterations);
-}
-
 std::vector<std::string> pressure_solver_names() {
   std::vector<std::string> names;
   for (const auto& [name, f] : registry()) names.push_back(name);
   return names;
 }
 
-std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& name, double tolerance,
-                                                     int max_iterations) {
+std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& name,
+                                                     const SolverOptions& options) {
   const auto it = registry().find(name);
   if (it == registry().end()) throw std::invalid_argument("unknown pressure solver '" + name + "'");
-  return it->second(tolerance, max_iterations);
+  return it->second(options);
 }
 
 }  // namespace hywave::pressure

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hywave/pressure/linear_operator.hpp"
+#include "hywave/pressure/preconditioner.hpp"
 
 namespace hywave::pressure {
 
@@ -16,7 +17,10 @@ struct SolveInfo {
 };
 
 /// Solves A x = b; x holds the initial guess (warm start). Conjugate gradients need a symmetric
-/// positive definite A; BiCGSTAB takes any non-singular A; "auto" picks by A.symmetric().
+/// positive definite A; BiCGSTAB takes any non-singular A. Each comes with a Jacobi or an AMG
+/// preconditioner ("cg_jacobi", "bicgstab_amg", ...); "auto" picks the Krylov method by
+/// A.symmetric() and the preconditioner by size: AMG from amg_min_rows unknowns on (when hywave
+/// has hypre), Jacobi below.
 class PressureSolver {
  public:
   virtual ~PressureSolver() = default;
@@ -28,21 +32,28 @@ class PressureSolver {
   virtual std::string name() const = 0;
 };
 
-/// Shared by the Krylov solvers: inv_diag = 1 / diag(A) (1 where the diagonal is not positive).
-void jacobi_inverse(const LinearOperator& a, std::vector<double>& inv_diag);
 /// ||b||; when it is 0 (or A is empty) sets x = 0 and info to converged and returns 0.
 double rhs_norm_or_zero_solution(std::span<const double> b, std::span<double> x, SolveInfo& info);
 
 /// Names accepted by make_pressure_solver (the case key pressure.solver).
 std::vector<std::string> pressure_solver_names();
 
-/// Throws std::invalid_argument for an unknown name.
-std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& name, double tolerance,
-                                                     int max_iterations);
+struct SolverOptions {
+  double tolerance = 1e-8;  ///< relative residual at which a solve stops
+  int max_iterations = 2000;
+  long amg_min_rows = 20000;  ///< "auto" preconditions with AMG from this many rows on
+  int amg_reuse = 1;          ///< solves one AMG hierarchy serves at most
+};
 
-/// The concrete solvers (one file each).
-std::unique_ptr<PressureSolver> make_jacobi_cg(double tolerance, int max_iterations);
-std::unique_ptr<PressureSolver> make_jacobi_bicgstab(double tolerance, int max_iterations);
-std::unique_ptr<PressureSolver> make_auto_solver(double tolerance, int max_iterations);
+/// Throws std::invalid_argument for an unknown name, std::runtime_error for an AMG solver in a
+/// build without hypre.
+std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& name,
+                                                     const SolverOptions& options);
+
+/// The Krylov methods (one file each), with the preconditioner they own.
+std::unique_ptr<PressureSolver> make_cg(double tolerance, int max_iterations,
+                                        std::unique_ptr<Preconditioner> m);
+std::unique_ptr<PressureSolver> make_bicgstab(double tolerance, int max_iterations,
+                                              std::unique_ptr<Preconditioner> m);
 
 }  // namespace hywave::pressure

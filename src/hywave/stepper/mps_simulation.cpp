@@ -30,8 +30,11 @@ MpsSimulation::MpsSimulation(const Case& c)
     : case_(c),
       ref_(mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian)),
       particles_(geometry::generate_particles(c)),
-      solver_(pressure::make_pressure_solver(c.pressure.solver, c.pressure.tolerance,
-                                             c.pressure.max_iterations)) {
+      solver_(pressure::make_pressure_solver(
+          c.pressure.solver, {.tolerance = c.pressure.tolerance,
+                              .max_iterations = c.pressure.max_iterations,
+                              .amg_min_rows = c.pressure.amg_min_rows,
+                              .amg_reuse = c.pressure.amg_reuse})) {
   n_fluid_initial_ = particles_.count(Kind::Fluid);
   if (c.hybrid) interface_ = std::make_unique<coupling::HybridInterface>(c);
   if (c.wavemaker.enabled) plunger_ = std::make_unique<wavemakers::PlungerMotion>(c.wavemaker);
@@ -109,8 +112,8 @@ namespace {
 /// The PPE matrix plus the implicit interface term (unsymmetric).
 class CoupledPpeOperator final : public pressure::LinearOperator {
  public:
-  CoupledPpeOperator(const pressure::CsrMatrix& a, const coupling::HybridInterface& c)
-      : a_(a), c_(c) {}
+  CoupledPpeOperator(const pressure::PpeSystem& ppe, const coupling::HybridInterface& c)
+      : a_(ppe.a), keys_(ppe.row_id), c_(c) {}
   std::size_t rows() const override { return a_.rows; }
   void multiply(std::span<const double> x, std::span<double> y) const override {
     a_.multiply(x, y);
@@ -118,9 +121,12 @@ class CoupledPpeOperator final : public pressure::LinearOperator {
   }
   void diagonal(std::span<double> d) const override { a_.diagonal(d); }
   bool symmetric() const override { return false; }
+  const pressure::CsrMatrix* sparse_part() const override { return &a_; }
+  std::span<const std::int64_t> row_keys() const override { return keys_; }
 
  private:
   const pressure::CsrMatrix& a_;
+  std::span<const std::int64_t> keys_;
   const coupling::HybridInterface& c_;
 };
 }  // namespace
@@ -157,9 +163,10 @@ StepReport MpsSimulation::advance(double dt) {
       // (A - C) P = b - C P^n: the interface velocity responds to the pressure change.
       interface_->prepare_implicit(s, neighbors_, ppe_, dt);
       interface_->apply_implicit(ppe_.x, ppe_.b);  // x holds P^n (warm start)
-      info = solver_->solve(CoupledPpeOperator(ppe_.a, *interface_), ppe_.b, ppe_.x);
+      info = solver_->solve(CoupledPpeOperator(ppe_, *interface_), ppe_.b, ppe_.x);
     } else {
-      info = solver_->solve(ppe_.a, ppe_.b, ppe_.x);  // seed eq. (3)
+      info = solver_->solve(pressure::CsrOperator(ppe_.a, true, ppe_.row_id), ppe_.b,
+                            ppe_.x);  // seed eq. (3)
     }
     rep.ppe_iterations = info.iterations;
     rep.ppe_residual = info.relative_residual;

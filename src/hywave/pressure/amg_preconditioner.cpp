@@ -1,0 +1,243 @@
+// Algebraic multigrid preconditioner: one V-cycle of hypre's BoomerAMG (Henson & Yang 2002,
+// "BoomerAMG: a parallel algebraic multigrid solver and preconditioner", Appl. Numer. Math. 41)
+// on the sparse PPE matrix. hypre works on MPI communicators; a run of hywave is one process, so
+// MPI is started as a singleton (no mpirun needed) the first time an AMG preconditioner is made,
+// and every hypre object lives on MPI_COMM_SELF. Debian's hypre is built without OpenMP: the
+// V-cycle runs on one thread whatever --threads says (the Krylov vectors around it do not).
+//
+// The set-up (coarsening, interpolation, Galerkin products) costs about as much as the solve. The
+// PPE matrix changes little from one step to the next, so the hierarchy of one step serves as the
+// preconditioner of the next few: rows are matched by their particle id (row_keys), the V-cycle
+// of the old matrix acts on the matched rows and Jacobi on rows new since the set-up. That map is
+// still symmetric positive definite, so CG stays valid; it is a weaker preconditioner, so a
+// fresh set-up is made after `reuse` solves, when a solve needs clearly more iterations than the
+// first one after the set-up, or when fewer than 90 % of the rows match.
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+
+#include "hywave/pressure/preconditioner.hpp"
+
+#ifdef HYWAVE_HAVE_HYPRE
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
+#endif
+
+namespace hywave::pressure {
+
+#ifdef HYWAVE_HAVE_HYPRE
+
+bool amg_available() { return true; }
+
+namespace {
+
+/// MPI and hypre, started once per process and shut down at exit.
+class HypreRuntime {
+ public:
+  static void ensure() { static HypreRuntime r; }
+  /// False once the process-wide shutdown has run (objects left then are not freed).
+  static bool alive() {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    return !finalized;
+  }
+
+ private:
+  HypreRuntime() {
+    int initialized = 0;
+    MPI_Initialized(&initialized);
+    if (!initialized) {
+      int provided = 0;
+      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+      owns_mpi_ = true;
+    }
+    HYPRE_Init();
+  }
+  ~HypreRuntime() {
+    HYPRE_Finalize();
+    if (owns_mpi_ && alive()) MPI_Finalize();
+  }
+  bool owns_mpi_ = false;
+};
+
+class HypreAmg final : public Preconditioner {
+ public:
+  explicit HypreAmg(int reuse) : reuse_(std::max(reuse, 1)) { HypreRuntime::ensure(); }
+  ~HypreAmg() override {
+    if (HypreRuntime::alive()) release();
+  }
+  std::string name() const override { return "amg"; }
+
+  void setup(const LinearOperator& op) override {
+    const CsrMatrix* a = op.sparse_part();
+    if (!a)
+      throw std::invalid_argument("the AMG preconditioner needs an operator with a sparse matrix");
+    // V-cycles of the solve that just ended, against those of the first solve after the set-up.
+    if (solves_since_setup_ == 1) baseline_applies_ = applies_;
+    const bool slow = solves_since_setup_ > 1 && applies_ > 3 * baseline_applies_ / 2 + 2;
+    applies_ = 0;
+    if (amg_ && solves_since_setup_ < reuse_ && !slow && match_rows(op)) {
+      ++solves_since_setup_;
+      return;
+    }
+    full_setup(*a, op.row_keys());
+    solves_since_setup_ = 1;
+  }
+
+  void apply(std::span<const double> r, std::span<double> z) override {
+    ++applies_;
+    if (n_ == 0) return;
+    if (!mapped_) {
+      v_cycle(r.data(), z.data());
+      return;
+    }
+    // Reused hierarchy: gather the matched rows, one V-cycle, scatter; Jacobi on the others.
+    const std::size_t n = old_of_new_.size();
+    r_old_.assign(n_, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (old_of_new_[i] >= 0) r_old_[old_of_new_[i]] = r[i];
+    z_old_.resize(n_);
+    v_cycle(r_old_.data(), z_old_.data());
+    for (std::size_t i = 0; i < n; ++i)
+      z[i] = old_of_new_[i] >= 0 ? z_old_[old_of_new_[i]] : inv_diag_[i] * r[i];
+  }
+
+ private:
+  /// Maps the rows of `op` to those of the hierarchy by key; false when too few match.
+  bool match_rows(const LinearOperator& op) {
+    const auto keys = op.row_keys();
+    if (keys.empty() || old_row_of_key_.empty()) return false;
+    const std::size_t n = keys.size();
+    old_of_new_.resize(n);
+    inv_diag_.resize(n);
+    op.diagonal(inv_diag_);
+    std::size_t matched = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t k = keys[i];
+      const std::int32_t o =
+          k >= 0 && k < std::int64_t(old_row_of_key_.size()) ? old_row_of_key_[k] : -1;
+      old_of_new_[i] = o;
+      matched += o >= 0;
+      inv_diag_[i] = inv_diag_[i] > 0.0 ? 1.0 / inv_diag_[i] : 1.0;
+    }
+    mapped_ = true;
+    return 10 * matched >= 9 * std::size_t(n_) && 10 * matched >= 9 * n;
+  }
+
+  void full_setup(const CsrMatrix& a, std::span<const std::int64_t> keys) {
+    release();
+    mapped_ = false;
+    n_ = static_cast<HYPRE_Int>(a.rows);
+    old_row_of_key_.clear();
+    if (!keys.empty()) {
+      std::int64_t kmax = -1;
+      for (std::int64_t k : keys) kmax = std::max(kmax, k);
+      old_row_of_key_.assign(std::size_t(kmax + 1), -1);
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        if (keys[i] >= 0) old_row_of_key_[keys[i]] = std::int32_t(i);
+    }
+    if (n_ == 0) return;
+    // Row sizes first, so that hypre allocates once; then all rows in one call.
+    ncols_.resize(n_), rows_.resize(n_), cols_.resize(a.col.size());
+    offd_.assign(n_, 0);
+    for (HYPRE_Int i = 0; i < n_; ++i) {
+      rows_[i] = i;
+      ncols_[i] = static_cast<HYPRE_Int>(a.row_start[i + 1] - a.row_start[i]);
+    }
+    for (std::size_t k = 0; k < a.col.size(); ++k) cols_[k] = static_cast<HYPRE_BigInt>(a.col[k]);
+    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n_ - 1, 0, n_ - 1, &ij_a_);
+    HYPRE_IJMatrixSetObjectType(ij_a_, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetDiagOffdSizes(ij_a_, ncols_.data(), offd_.data());
+    HYPRE_IJMatrixInitialize(ij_a_);
+    HYPRE_IJMatrixSetValues(ij_a_, n_, ncols_.data(), rows_.data(), cols_.data(), a.val.data());
+    HYPRE_IJMatrixAssemble(ij_a_);
+    HYPRE_IJMatrixGetObject(ij_a_, reinterpret_cast<void**>(&par_a_));
+    make_vector(ij_b_, par_b_);
+    make_vector(ij_x_, par_x_);
+
+    HYPRE_BoomerAMGCreate(&amg_);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per application
+    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+    // Tuned on the dam-break PPE (bench/micro_benchmarks.cpp, BM_PpeSolve, 10k-160k rows, ~28
+    // entries a row): aggressive coarsening on the finest level and a strength threshold of 0.5
+    // halve the set-up for 8-11 CG iterations; one Gauss-Seidel sweep down and one up cost less
+    // than symmetric sweeps at both.
+    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);  // aggressive coarsening on the finest level
+    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i interpolation
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.5);
+    HYPRE_BoomerAMGSetCycleRelaxType(amg_, 3, 1);  // down: forward Gauss-Seidel sweep
+    HYPRE_BoomerAMGSetCycleRelaxType(amg_, 4, 2);  // up: backward sweep (the cycle is symmetric)
+    HYPRE_BoomerAMGSetCycleRelaxType(amg_, 9, 3);  // coarsest level: direct solve
+    HYPRE_BoomerAMGSetRelaxOrder(amg_, 0);
+    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    if (HYPRE_BoomerAMGSetup(amg_, par_a_, par_b_, par_x_) != 0) {
+      HYPRE_ClearAllErrors();
+      throw std::runtime_error("hypre BoomerAMG set-up failed on the pressure matrix");
+    }
+  }
+
+  /// z = one V-cycle applied to r (both of the hierarchy's size n_).
+  void v_cycle(const double* r, double* z) {
+    zero_.assign(n_, 0.0);
+    HYPRE_IJVectorSetValues(ij_b_, n_, rows_.data(), r);
+    HYPRE_IJVectorSetValues(ij_x_, n_, rows_.data(), zero_.data());
+    HYPRE_BoomerAMGSolve(amg_, par_a_, par_b_, par_x_);
+    HYPRE_ClearAllErrors();  // "not converged" after the single cycle is expected
+    HYPRE_IJVectorGetValues(ij_x_, n_, rows_.data(), z);
+  }
+
+  void make_vector(HYPRE_IJVector& ij, HYPRE_ParVector& par) {
+    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n_ - 1, &ij);
+    HYPRE_IJVectorSetObjectType(ij, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(ij);
+    HYPRE_IJVectorAssemble(ij);
+    HYPRE_IJVectorGetObject(ij, reinterpret_cast<void**>(&par));
+  }
+  void release() {
+    if (amg_) HYPRE_BoomerAMGDestroy(amg_), amg_ = nullptr;
+    if (ij_a_) HYPRE_IJMatrixDestroy(ij_a_), ij_a_ = nullptr;
+    if (ij_b_) HYPRE_IJVectorDestroy(ij_b_), ij_b_ = nullptr;
+    if (ij_x_) HYPRE_IJVectorDestroy(ij_x_), ij_x_ = nullptr;
+    n_ = 0;
+  }
+
+  int reuse_;  ///< solves one hierarchy serves at most
+  int solves_since_setup_ = 0;
+  long applies_ = 0, baseline_applies_ = 0;  ///< V-cycles of the current / first solve
+  bool mapped_ = false;                      ///< rows differ from the hierarchy's: gather/scatter
+  std::vector<std::int32_t> old_row_of_key_, old_of_new_;
+  std::vector<double> inv_diag_, r_old_, z_old_;
+  HYPRE_Int n_ = 0;
+  HYPRE_IJMatrix ij_a_ = nullptr;
+  HYPRE_ParCSRMatrix par_a_ = nullptr;
+  HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
+  HYPRE_ParVector par_b_ = nullptr, par_x_ = nullptr;
+  HYPRE_Solver amg_ = nullptr;
+  std::vector<HYPRE_Int> ncols_, offd_;
+  std::vector<HYPRE_BigInt> rows_, cols_;
+  std::vector<double> zero_;
+};
+
+}  // namespace
+
+std::unique_ptr<Preconditioner> make_amg_preconditioner(int reuse) {
+  return std::make_unique<HypreAmg>(reuse);
+}
+
+#else  // built without hypre
+
+bool amg_available() { return false; }
+
+std::unique_ptr<Preconditioner> make_amg_preconditioner(int) {
+  throw std::runtime_error(
+      "this hywave was built without hypre, so the AMG pressure solvers are unavailable: install "
+      "libhypre-dev (make deps does) and rebuild");
+}
+
+#endif
+
+}  // namespace hywave::pressure
