@@ -31,6 +31,7 @@ validate: build
 	/usr/bin/python3 scripts/validate.py --build $(BUILD)
 
 bench: deps
+	@dpkg -s linux-perf >/dev/null 2>&1 || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq linux-perf)
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHYWAVE_BUILD_BENCH=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 	/usr/bin/python3 scripts/bench.py --build $(BUILD)

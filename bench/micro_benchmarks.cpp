@@ -294,6 +294,44 @@ void BM_BemVelocityResponse(benchmark::State& state) {
   set_bem_counters(state, s);
 }
 
+/// The PPE matrix-vector product y = A x (CsrMatrix::multiply): the kernel of every Krylov
+/// iteration. Bytes counted per product, the least the kernel must move from memory: the matrix
+/// (8-byte value + 4-byte column per entry, 4-byte row start per row), x once and y once (8 bytes
+/// per row each). bytes_per_second over the STREAM triad's below says how near the memory
+/// bandwidth it runs.
+void BM_PpeMatvec(benchmark::State& state) {
+  PpeCase* pp = prepared(state, [&]() -> PpeCase& { return ppe_case(state.range(0)); });
+  if (!pp) return;
+  const pressure::CsrMatrix& a = pp->system.a;
+  std::vector<double> y(a.rows);
+  for (auto _ : state) {
+    a.multiply(pp->warm_start, y);
+    benchmark::DoNotOptimize(y.data());
+  }
+  const std::int64_t bytes = std::int64_t(a.val.size()) * 12 + std::int64_t(a.rows) * (4 + 8 + 8);
+  state.SetBytesProcessed(state.iterations() * bytes);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(pp->particles.size()));
+  set_particle_counters(state, pp->particles);
+  state.counters["rows"] = double(a.rows);
+}
+
+/// The STREAM triad a = b + s c (McCalpin 1995) on three arrays of 2^22 doubles (96 MiB moved per
+/// pass, far beyond the caches), OpenMP-parallel like the particle loops: the memory bandwidth
+/// this machine gives at OMP_NUM_THREADS threads. Counted as 24 bytes per element (write
+/// allocation not counted, as STREAM does).
+void BM_StreamTriad(benchmark::State& state) {
+  const std::size_t n = std::size_t(1) << 22;
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const double scalar = 3.0;
+  for (auto _ : state) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + scalar * c[i];
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * std::int64_t(n) * 24);
+}
+
 void mps_sizes(benchmark::internal::Benchmark* b) {
   b->ArgName("fluid");
   for (long n : {10000L, 40000L, 160000L, 640000L}) b->Arg(n);
@@ -311,6 +349,8 @@ BENCHMARK(BM_PpeAssembly)->Apply(mps_sizes);
 BENCHMARK_CAPTURE(BM_PpeSolve, cg_jacobi, "cg_jacobi")->Apply(mps_sizes);
 BENCHMARK_CAPTURE(BM_PpeSolve, cg_amg, "cg_amg")->Apply(mps_sizes);
 BENCHMARK(BM_MpsStep)->Apply(mps_sizes);
+BENCHMARK(BM_PpeMatvec)->Apply(mps_sizes);
+BENCHMARK(BM_StreamTriad)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BemSolve)->Apply(bem_sizes);
 BENCHMARK(BM_BemVelocityResponse)->Apply(bem_sizes);
 

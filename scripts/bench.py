@@ -14,6 +14,9 @@
    output frame and the first W steps (whose pressure solve starts from zero) are left out.
 4. --channel: examples/channel_T1.0_h0.5.yaml at l0 = 0.005 m for 20 s on 2 threads, hybrid and
    with --set hybrid=false (hours; off by default).
+5. Profile: perf record of the bench dam break (1 thread, a short run) and perf report by symbol,
+   grouped by phase; with the micro-benchmarks' PPE matrix-vector product and STREAM triad, how
+   near the machine's memory bandwidth the step runs.
 
 Runs go to out/bench/<run> (--quick: out/bench/quick/<run>), one at a time, and are not reused.
 --quick runs only the small sizes and short runs (a smoke check of about a minute); its report
@@ -30,6 +33,7 @@ import datetime
 import json
 import os
 import platform
+import re
 import shlex
 import shutil
 import subprocess
@@ -68,14 +72,29 @@ SETTINGS = {
         "dambreak_end": 0.2,
         "sweep_sizes": [10000, 40000, 160000, 640000], "sweep_warm": 4, "sweep_steps": 10,
         "channel_spacing": 0.005, "channel_end": 20.0, "channel_threads": 2,
+        "profile_end": 0.05,
     },
     "quick": {
         "micro_filter": "fluid:10000/|elements:500/", "micro_min_time": 0.05,
         "dambreak_end": 0.02,
         "sweep_sizes": [10000, 40000], "sweep_warm": 4, "sweep_steps": 8,
         "channel_spacing": 0.02, "channel_end": 1.0, "channel_threads": 2,
+        "profile_end": 0.01,
     },
 }
+
+# perf symbols -> the phase of a step they belong to (first match wins; hypre is the AMG solve).
+PROFILE_PHASES = [
+    ("PPE solve: AMG V-cycle and set-up (hypre)", ("hypre_", "HYPRE_")),
+    ("PPE solve: Krylov (matrix-vector products, vector updates)",
+     ("CsrMatrix::multiply", "Cg::solve", "Bicgstab::solve", "Jacobi::", "HypreAmg::", "par::sum")),
+    ("PPE assembly", ("assemble_ppe",)),
+    ("pressure correction", ("pressure_correction",)),
+    ("explicit step, number density, free surface",
+     ("explicit_step", "update_number_density", "collisions", "detect_free_surface")),
+    ("neighbour search and reordering", ("NeighborList", "permute", "compute_cell_order")),
+    ("memory set/copy (libc)", ("memset", "memcpy", "memmove")),
+]
 
 
 def fmt(v, spec=".3g"):
@@ -254,6 +273,41 @@ class Bench:
             runs[t] = r
         return runs
 
+    # -- 5. profile -------------------------------------------------------------------------
+
+    def profile(self):
+        """perf record (sampling) of the bench dam break on 1 thread for a short run, then
+        perf report by symbol. Returns {'rows': [(percent, dso, symbol)], 'error': ...}."""
+        perf = shutil.which("perf")
+        if not perf:
+            return {"error": "perf not found (Debian package linux-perf)", "rows": []}
+        end = self.cfg["profile_end"]
+        outdir = os.path.join(self.out_base, "profile")
+        data = os.path.join(self.out_base, "profile.perf.data")
+        shutil.rmtree(outdir, ignore_errors=True)
+        argv = [perf, "record", "-F", "999", "-o", os.path.relpath(data, ROOT), "--",
+                self.hywave, "run", BENCH_CASE, "-o", os.path.relpath(outdir, ROOT),
+                "--end-time", repr(end), "--threads", "1"]
+        rc, wall, _, _ = self.execute(argv, 1, outdir + ".log")
+        if rc != 0:
+            msg = f"perf record exit code {rc} (log: {os.path.relpath(outdir, ROOT)}.log)"
+            self.failures.append(("profile", msg))
+            return {"error": msg, "rows": []}
+        argv = [perf, "report", "-i", os.path.relpath(data, ROOT), "--stdio", "--no-children",
+                "--sort", "dso,symbol", "--percent-limit", "0.3"]
+        rc, _, _, out = self.execute(argv, 1, os.path.join(self.out_base, "profile_report.log"),
+                                     capture=True)
+        rows = []
+        for line in out.splitlines():
+            m = re.match(r"\s*([0-9.]+)%\s+(\S+)\s+\[[.k]\]\s+(.+?)\s*$", line)
+            if m:
+                rows.append((float(m.group(1)), m.group(2), re.split(r"\s{2,}", m.group(3).strip())[0]))
+        if rc != 0 or not rows:
+            msg = f"perf report exit code {rc}, {len(rows)} symbols"
+            self.failures.append(("profile", msg))
+            return {"error": msg, "rows": rows}
+        return {"error": None, "rows": rows, "end": end, "wall": wall}
+
     # -- 3. size sweep ---------------------------------------------------------------------
 
     def sweep(self):
@@ -321,6 +375,13 @@ def martin_moyce_at(T):
     return float(np.interp(T, Ts, Zs))
 
 
+def split_benchmark_name(full):
+    """('BM_PpeSolve/cg_amg', 'fluid:10000') from 'BM_PpeSolve/cg_amg/fluid:10000/real_time'."""
+    parts = [p for p in full.split("/") if p != "real_time"]
+    size = next((p for p in parts if ":" in p), "")
+    return "/".join(p for p in parts if p != size), size
+
+
 def micro_section(micro):
     out = ["## 1. Micro-benchmarks", "",
            "`hywave_micro_benchmarks` (bench/micro_benchmarks.cpp, Google Benchmark): the library's "
@@ -328,7 +389,11 @@ def micro_section(micro):
            "fluid counts shown, after 4 steps from rest (the PPE solve is warm-started from the "
            "previous step's pressure, as in a run), and the hybrid channel's lower-region BEM "
            "(5 m long, 0.5 m deep, interface at d = 0.15 m, meshed as the interface meshes it; 500 and 1000 interface elements, i.e. l0 = 0.01 and 0.005 m). Wall-clock "
-           "time per call; per item = per particle (all kinds) for MPS, per interface node for the BEM.",
+           "time per call; per item = per particle (all kinds) for MPS, per interface node for the BEM. "
+           "BM_PpeSolve/cg_amg sets its AMG hierarchy up at every call (pressure.amg_reuse = 1, the "
+           "worst case); BM_MpsStep runs the case's defaults (solver auto: AMG from 8000 unknowns, "
+           "one hierarchy for up to 8 steps). BM_PpeMatvec and BM_StreamTriad give memory traffic: "
+           "the least the matrix-vector product must move, against what this machine's memory gives.",
            ""]
     for t, entry in micro.items():
         out.append(f"### {t} thread{'s' if t > 1 else ''}")
@@ -345,10 +410,9 @@ def micro_section(micro):
         for b in entry["benchmarks"]:
             if b.get("run_type") == "aggregate":
                 continue
-            parts = b["name"].split("/")
-            size = parts[1] if len(parts) > 1 else ""
+            name, size = split_benchmark_name(b["name"])
             if b.get("error_occurred"):
-                out.append(f"| {parts[0]} | {size} | | **error: {b.get('error_message', '')}** | | |")
+                out.append(f"| {name} | {size} | | **error: {b.get('error_message', '')}** | | |")
                 continue
             unit = b.get("time_unit", "ns")
             ips = b.get("items_per_second")
@@ -358,8 +422,10 @@ def micro_section(micro):
                                             "rows", "nonzeros_per_row", "pairs_per_particle",
                                             "interface_nodes", "nodes")
                 if k in b)
+            if b.get("bytes_per_second"):
+                counters += (", " if counters else "") + f"memory traffic {b['bytes_per_second'] / 1e9:.2f} GB/s"
             particles = f"{b['particles']:.0f}" if "particles" in b else ""
-            out.append(f"| {parts[0]} | {size} | {particles} | {b['real_time']:.4g} {unit} | "
+            out.append(f"| {name} | {size} | {particles} | {b['real_time']:.4g} {unit} | "
                        f"{per_item} | {counters} |")
         out.append("")
     return out
@@ -491,6 +557,64 @@ def channel_section(ch, cfg, quick):
     return out
 
 
+def profile_phase(symbol):
+    for phase, keys in PROFILE_PHASES:
+        if any(k in symbol for k in keys):
+            return phase
+    return "other"
+
+
+def micro_value(micro, threads, name, size, key):
+    for b in micro.get(threads, {}).get("benchmarks", []):
+        n, sz = split_benchmark_name(b["name"])
+        if n == name and sz == size and not b.get("error_occurred"):
+            return b.get(key)
+    return None
+
+
+def profile_section(prof, micro, quick):
+    out = ["## 5. Profile", ""]
+    if prof is None:
+        return []
+    if prof["error"]:
+        return out + [f"Not available: {prof['error']}.", ""]
+    rows = prof["rows"]
+    total = sum(r[0] for r in rows)
+    out += [f"`perf record` (sampling at 999 Hz) of `examples/bench_dambreak.yaml` on 1 thread for "
+            f"{prof['end']:g} s simulated (every step alike: the profile of one step, averaged), "
+            f"`perf report` by symbol; symbols under 0.3 % left out ({100 - total:.1f} % in all).", ""]
+    phases = {}
+    for pct, dso, sym in rows:
+        phases[profile_phase(sym)] = phases.get(profile_phase(sym), 0.0) + pct
+    out += ["| phase | share of samples |", "|---|---:|"]
+    ranked = sorted(phases.items(), key=lambda kv: -kv[1])
+    out += [f"| {ph} | {pct:.1f} % |" for ph, pct in ranked]
+    out += ["", "| share | library | symbol | phase |", "|---:|---|---|---|"]
+    for pct, dso, sym in rows[:20]:
+        out.append(f"| {pct:.2f} % | {dso} | `{sym[:90]}` | {profile_phase(sym)} |")
+    out.append("")
+    # Bandwidth: the matrix-vector product against the STREAM triad, per thread count.
+    lines = []
+    for t in sorted(micro):
+        triad = micro_value(micro, t, "BM_StreamTriad", "", "bytes_per_second")
+        for size in ("fluid:160000", "fluid:640000"):
+            mv = micro_value(micro, t, "BM_PpeMatvec", size, "bytes_per_second")
+            if triad and mv:
+                lines.append(f"- {t} thread(s), {size}: the PPE matrix-vector product moves at least "
+                             f"{mv / 1e9:.2f} GB/s, {100 * mv / triad:.0f} % of the STREAM triad's "
+                             f"{triad / 1e9:.2f} GB/s.")
+    top = ranked[0][0] if ranked else "?"
+    out += [f"**The limit now:** {top} ({ranked[0][1]:.0f} % of the samples)." if ranked else ""]
+    out += ["", "Memory bandwidth (bench/micro_benchmarks.cpp, BM_PpeMatvec and BM_StreamTriad):", ""]
+    out += lines or ["- not measured (micro-benchmarks missing)."]
+    out += ["", "The AMG V-cycle (Gauss-Seidel sweeps, matrix products on each level) streams the "
+            "same matrix entries as the product and so is bound by the same bandwidth; the set-up "
+            "(coarsening, Galerkin products) is integer- and allocation-heavy rather than "
+            "bandwidth-bound. Debian's hypre has no OpenMP, so these run on one thread at any "
+            "--threads.", ""]
+    return out
+
+
 def write_report(bench, info, results, path):
     cfg, quick = bench.cfg, bench.args.quick
     mach, build = info["machine"], info["build"]
@@ -576,6 +700,7 @@ def write_report(bench, info, results, path):
     lines += sweep_section(results["sweep"], cfg, bench.threads,
                            float(bench.bench_case["time"]["dt_max"])) if "sweep" in results else []
     lines += channel_section(ch, cfg, quick)
+    lines += profile_section(results.get("profile"), results.get("micro", {}), quick)
 
     lines += ["## Commands", "", "Every program the script ran, in order (from the repository root):", "", "```"]
     lines += [f"{env} {shlex.join([os.path.relpath(a, ROOT) if os.path.isabs(a) else a for a in argv])}"
@@ -620,7 +745,8 @@ def main(argv=None):
             "date": datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
             "machine": machine_info(), "build": build_info(bench.build), "git": git_revision(),
             "load_before": load_average()}
-    results = {"micro": bench.micro_benchmarks(), "dambreak": bench.dambreak(), "sweep": bench.sweep()}
+    results = {"micro": bench.micro_benchmarks(), "dambreak": bench.dambreak(), "sweep": bench.sweep(),
+               "profile": bench.profile()}
     if args.channel:
         results["channel"] = bench.channel()
     info["load_after"] = load_average()

@@ -104,7 +104,7 @@ HybridInterface::HybridInterface(const Case& c)
       gravity_(c.gravity),
       width_(c.interface.smoothing_width) {
   const std::string& sm = c.interface.smoothing;
-  filter_ = sm == "running_average" ? running_average
+  filter_ = sm == "running_average"  ? running_average
             : sm == "savitzky_golay" ? savitzky_golay
             : sm == "binomial"       ? binomial
                                      : nullptr;  // "none"
@@ -125,7 +125,8 @@ HybridInterface::HybridInterface(const Case& c)
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
   damp_ = c.interface.short_wave_damping;
-  quadratic_ = c.interface.bernoulli == "quadratic";
+  quadratic_ = c.interface.bernoulli != "linear";
+  displacement_ = c.interface.bernoulli == "second_order";
   high_pass_.reset(node_x_.size(), c.interface.mean_flow_time);
   const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
   re_lap_ = ref.re_lap;
@@ -148,7 +149,8 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   });
   row_x_.resize(row_particles_.size());
   row_rate_.resize(row_particles_.size());
-  for (std::size_t k = 0; k < row_particles_.size(); ++k) row_x_[k] = s.position[row_particles_[k]].x;
+  for (std::size_t k = 0; k < row_particles_.size(); ++k)
+    row_x_[k] = s.position[row_particles_[k]].x;
   // Samples for the interpolation to the nodes: the row without its two particles next to
   // each end wall (their pressure carries the wall corner's bias, which would feed a steady
   // climb of the row there), continued evenly across the walls (dPhi/dx = 0 at a still wall).
@@ -185,8 +187,8 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   for (std::size_t g = 0; g < ng; ++g) {
     const std::uint32_t i = group_particles_[g];
     const Vec2 p = s.position[i];
-    group_first_[g] = bem::lagrange_cubic_weights(node_x_, std::clamp(p.x, x0, x1),
-                                                  group_w_[g].data());
+    group_first_[g] =
+        bem::lagrange_cubic_weights(node_x_, std::clamp(p.x, x0, x1), group_w_[g].data());
     const auto id = static_cast<std::size_t>(s.id[i]);
     if (id >= rest_z_by_id_.size()) rest_z_by_id_.resize(id + 1, kUnset);
     if (rest_z_by_id_[id] == kUnset) rest_z_by_id_[id] = p.z;  // first sight: at rest
@@ -212,8 +214,10 @@ void HybridInterface::to_nodes(std::span<const double> row_values,
     for (int a = 0; a < m; ++a) v += node_w_[k][a] * sample_values_[node_first_[k] + a];
     nodal_raw_[k] = v;
   }
-  if (filter_) filter_(nodal_raw_, width_, nodal);
-  else nodal = nodal_raw_;
+  if (filter_)
+    filter_(nodal_raw_, width_, nodal);
+  else
+    nodal = nodal_raw_;
 }
 
 void HybridInterface::rates(const ParticleSet& s) {
@@ -223,6 +227,13 @@ void HybridInterface::rates(const ParticleSet& s) {
     // The particle pressure holds the flow's dynamic pressure to all orders; at the (nearly
     // fixed) row the potential's Bernoulli equation then needs its quadratic term too.
     if (quadratic_) row_rate_[k] -= 0.5 * norm2(s.velocity[i]);
+    // The row particle sits zeta = z - z_rest off its node, which is fixed: the node's rate is
+    // the particle's less zeta d(dPhi/dt)/dz = zeta dw/dt, a second-order term whose mean,
+    // -<zeta dw/dt> = <w^2> over a period, is as large as the quadratic one's.
+    if (displacement_) {
+      const std::int32_t g = group_slot_[i];
+      row_rate_[k] -= (s.position[i].z - group_rest_[g]) * s.acceleration[i].z;
+    }
   }
 }
 
@@ -287,7 +298,8 @@ void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList&
                                        const pressure::PpeSystem& sys, double dt) {
   dt_ = dt;
   row_ppe_.resize(row_particles_.size());
-  for (std::size_t k = 0; k < row_particles_.size(); ++k) row_ppe_[k] = sys.row_of[row_particles_[k]];
+  for (std::size_t k = 0; k < row_particles_.size(); ++k)
+    row_ppe_[k] = sys.row_of[row_particles_[k]];
   coupled_rows_.clear();
   coupled_start_.assign(1, 0);
   coupled_entries_.clear();
@@ -304,7 +316,8 @@ void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList&
       // Dummy pressure P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i) with
       // a_j = (v_j^{n+1} - v_j^n)/dt: row i's source holds -c rho sum_j w a_j.r_ij (ppe.hpp),
       // so d(b_i)/d(v_j) = -c rho w r_ij / dt (c rho = 2d / (lambda n0_lap)).
-      coupled_entries_.push_back({group_slot_[j], d * (-lap_coef_ / dt * mps::weight(rr, re_lap_))});
+      coupled_entries_.push_back(
+          {group_slot_[j], d * (-lap_coef_ / dt * mps::weight(rr, re_lap_))});
     }
     if (coupled_entries_.size() != before) {
       coupled_rows_.push_back(static_cast<std::uint32_t>(r));
@@ -320,7 +333,8 @@ void HybridInterface::apply_implicit(std::span<const double> x, std::span<double
   for (std::size_t k = 0; k < row_particles_.size(); ++k)
     x_rate_[k] = row_ppe_[k] >= 0 ? -x[row_ppe_[k]] / density_ : 0.0;
   to_nodes(x_rate_, nodal_);
-  for (std::size_t k = 0; k < node_x_.size(); ++k) dphi_[static_cast<Eigen::Index>(k)] = dt_ * nodal_[k];
+  for (std::size_t k = 0; k < node_x_.size(); ++k)
+    dphi_[static_cast<Eigen::Index>(k)] = dt_ * nodal_[k];
   bem_->interface_velocity_response(dphi_, du_, dw_);
   group_velocities(du_, dw_, dv_);
   // -C x: the PPE equation is A P = b(v_ref) + C (P - P^n).

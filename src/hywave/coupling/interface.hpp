@@ -7,7 +7,10 @@
 //            [- (u_i^2 + w_i^2)/2 with interface.bernoulli = quadratic, the default: the MPS
 //            pressure holds the dynamic pressure to all orders, and without its quadratic
 //            counterpart the mean rate is biased where the velocity is large, under the wave
-//            maker, which drives a steady flow through the interface and carries the row off]
+//            maker, which drives a steady flow through the interface and carries the row off;
+//            interface.bernoulli = second_order also takes the row's offset zeta from its fixed
+//            node: - zeta dw/dt, whose mean <w^2> is as large (implicit coupling only, where
+//            the row's acceleration is known)]
 //   -> 3rd-order Lagrange interpolation to the fixed BEM nodes, then a filter (binomial,
 //      running average as in the paper, quadratic Savitzky-Golay, or none)
 //   -> Phi_nodes += dt * rate                (linearised Bernoulli, integrated in time)
@@ -201,7 +204,8 @@ class HybridInterface {
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
   bool damp_ = true;
-  bool quadratic_ = true;  ///< interface.bernoulli == "quadratic"
+  bool quadratic_ = true;  ///< interface.bernoulli != "linear"
+  bool displacement_ = false;  ///< interface.bernoulli == "second_order"
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time
   /// Commits the step's potential (phi_eigen_ was solved with the present nodal_ rate): the
   /// short-wave damping, and with mean_flow_time the running means of rate and potential.

@@ -44,7 +44,7 @@ struct PressureParameters {
   double tolerance = 1.0e-8;         ///< relative residual ||r||/||b|| at which the solve stops [-]
   int max_iterations = 2000;         ///< solve fails beyond this many iterations [-]
   /// Size of the system from which solver "auto" preconditions with AMG instead of Jacobi [-]
-  long amg_min_rows = 20000;
+  long amg_min_rows = 8000;
   int amg_reuse = 8;                 ///< time steps one AMG hierarchy serves at most [-]
   /// Source term of the PPE: "number_density" (Koshizuka et al. 1998) or "mixed" (velocity
   /// divergence plus a weighted number-density term, Tanaka & Masunaga 2010).

@@ -262,7 +262,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.coupling = r.choice("coupling", in.coupling, {"implicit", "explicit"});
   in.relaxation_time = r.number("relaxation_time", in.relaxation_time, at_least(0.0));
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
-  in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
+  in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic", "second_order"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
   r.finish();
   if (!r.dry_run() && in.smoothing_width % 2 == 0)

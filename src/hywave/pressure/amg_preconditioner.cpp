@@ -11,7 +11,7 @@
 // of the old matrix acts on the matched rows and Jacobi on rows new since the set-up. That map is
 // still symmetric positive definite, so CG stays valid; it is a weaker preconditioner, so a
 // fresh set-up is made after `reuse` solves, when a solve needs clearly more iterations than the
-// first one after the set-up, or when fewer than 90 % of the rows match.
+// first one after the set-up, or when more than a few rows have joined or left the system.
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
@@ -60,6 +60,9 @@ class HypreRuntime {
   }
   bool owns_mpi_ = false;
 };
+
+/// Rows added or removed since the set-up beyond which the hierarchy is not reused.
+constexpr std::size_t kMaxChangedRows = 16;
 
 class HypreAmg final : public Preconditioner {
  public:
@@ -122,7 +125,12 @@ class HypreAmg final : public Preconditioner {
       inv_diag_[i] = inv_diag_[i] > 0.0 ? 1.0 / inv_diag_[i] : 1.0;
     }
     mapped_ = true;
-    return 10 * matched >= 9 * std::size_t(n_) && 10 * matched >= 9 * n;
+    // Every row that joined or left since the set-up is a rank-one change the old hierarchy does
+    // not know (a particle that became free surface turns an unknown into a Dirichlet value), and
+    // CG pays up to an iteration for each: at 640k rows, 400 changed rows took a solve from 12 to
+    // 117 iterations. A few are cheap; beyond kMaxChangedRows a fresh set-up is.
+    const std::size_t changed = (n - matched) + (std::size_t(n_) - matched);
+    return changed <= kMaxChangedRows;
   }
 
   void full_setup(const CsrMatrix& a, std::span<const std::int64_t> keys) {
