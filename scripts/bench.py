@@ -391,7 +391,7 @@ def micro_section(micro):
            "(5 m long, 0.5 m deep, interface at d = 0.15 m, meshed as the interface meshes it; 500 and 1000 interface elements, i.e. l0 = 0.01 and 0.005 m). Wall-clock "
            "time per call; per item = per particle (all kinds) for MPS, per interface node for the BEM. "
            "BM_PpeSolve/cg_amg sets its AMG hierarchy up at every call (pressure.amg_reuse = 1, the "
-           "worst case); BM_MpsStep runs the case's defaults (solver auto: AMG from 8000 unknowns, "
+           "worst case); BM_MpsStep runs the case's defaults (solver auto: AMG from 4000 unknowns, "
            "one hierarchy for up to 8 steps). BM_PpeMatvec and BM_StreamTriad give memory traffic: "
            "the least the matrix-vector product must move, against what this machine's memory gives.",
            ""]

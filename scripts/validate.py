@@ -55,6 +55,8 @@ WAVELENGTH_REL_TOL = 0.02   # issue target: within 2% of linear theory (aim 1%)
 SLOSH_PERIOD_TOL = 0.02     # the same accuracy for a standing wave's period
 DAMBREAK_L = 0.146          # column width [m] of examples/dambreak.yaml
 HYDRO_DEPTH = 0.5           # water depth [m] of examples/hydrostatic.yaml, surface at z = 0
+# The settled variant of the hydrostatic tank (information only).
+HYDRO_SETTLE_SET = {"time.settle": 1.5, "time.settle_damping": 0.15}
 SWEEP_RUN_BUDGET_S = 900.0  # a channel sweep case runs only if `hywave check` estimates under this
 FINE_RUN_BUDGET_S = 600.0   # the finest dam-break resolution runs only if estimated under this
 
@@ -187,18 +189,9 @@ def save_figure(fig, figdir, name, alt, dpi=120):
     return [f"![{alt}](figures/{name})", ""]
 
 
-def validate_hydrostatic(r, figdir):
-    cfg = SETTINGS[r.mode]["hydrostatic"]
-    end = r.args.end_time if r.args.end_time else cfg["end"]
-    t0, t1 = cfg["avg"]
-    if r.args.end_time:
-        t0, t1 = end / 2, end
-    outdir, s, cmd = r.run("hydrostatic", "examples/hydrostatic.yaml", end, cfg["set"])
-    lines = ["## Hydrostatic tank", "",
-             "Still water 1 m long, h = 0.5 m deep (examples/hydrostatic.yaml), at rest.", ""]
-    lines += run_info_lines("run", outdir, s, cmd)
-    if s is None or not os.path.exists(os.path.join(outdir, "probes.csv")):
-        return lines + ["No probe data: metrics not computed.", ""]
+def hydrostatic_metrics(outdir, s, t0, t1):
+    """Metric rows (name, value, target, ok) of a still-tank run, and the data the figures use;
+    None when the run has no probe data in the window."""
     rho = float(hywave_io.read_case_value(outdir, "fluid.density", 1000.0))
     g = float(hywave_io.read_case_value(outdir, "gravity", 9.81))
     spacing = float(hywave_io.read_case_value(outdir, "spacing"))
@@ -206,11 +199,8 @@ def validate_hydrostatic(r, figdir):
     defs = hywave_io.read_probe_defs(outdir)
     t = pr["t"]
     win = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
-    lines += [f"Time window for the means: t in [{t0:g}, {t1:g}] s ({int(win.sum())} samples); "
-              f"rho = {rho:g} kg/m^3, g = {g:g} m/s^2, rho g h = {rho * g * HYDRO_DEPTH:.1f} Pa.", ""]
     if not win.any():
-        return lines + ["The run does not reach the averaging window: metrics not computed.", ""]
-
+        return None
     res = []
     # Bottom pressure.
     p_ref = rho * g * HYDRO_DEPTH
@@ -255,7 +245,31 @@ def validate_hydrostatic(r, figdir):
                     bool(np.isfinite(flat) and flat < HYDRO_FLAT_TOL_SPACINGS * spacing)))
     lost = s.get("lost_particles")
     res.append(("lost particles", f"{lost}", "= 0", lost == 0))
+    return {"res": res, "rho": rho, "g": g, "pr": pr, "t": t, "win": win, "pdefs": pdefs,
+            "depth": depth, "pmean": pmean, "a": a, "b": b, "slope_rel": slope_rel, "p_ref": p_ref}
 
+
+def validate_hydrostatic(r, figdir):
+    cfg = SETTINGS[r.mode]["hydrostatic"]
+    end = r.args.end_time if r.args.end_time else cfg["end"]
+    t0, t1 = cfg["avg"]
+    if r.args.end_time:
+        t0, t1 = end / 2, end
+    outdir, s, cmd = r.run("hydrostatic", "examples/hydrostatic.yaml", end, cfg["set"])
+    lines = ["## Hydrostatic tank", "",
+             "Still water 1 m long, h = 0.5 m deep (examples/hydrostatic.yaml), at rest.", ""]
+    lines += run_info_lines("run", outdir, s, cmd)
+    if s is None or not os.path.exists(os.path.join(outdir, "probes.csv")):
+        return lines + ["No probe data: metrics not computed.", ""]
+    m = hydrostatic_metrics(outdir, s, t0, t1)
+    if m is None:
+        return lines + ["The run does not reach the averaging window: metrics not computed.", ""]
+    res, rho, g, pr, t, win = m["res"], m["rho"], m["g"], m["pr"], m["t"], m["win"]
+    pdefs, depth, pmean, a, b, slope_rel = (m["pdefs"], m["depth"], m["pmean"], m["a"], m["b"],
+                                            m["slope_rel"])
+    lines += [f"Time window for the means: t in [{t0:g}, {t1:g}] s ({int(win.sum())} samples); "
+              f"rho = {rho:g} kg/m^3, g = {g:g} m/s^2, rho g h = {rho * g * HYDRO_DEPTH:.1f} Pa.", ""]
+    p_ref = m["p_ref"]
     lines += ["| metric | value | target | result |", "|---|---|---|---|"]
     lines += [f"| {m} | {v} | {tg} | **{pf(ok)}** |" for m, v, tg, ok in res]
     lines += ["", "Time-mean pressure of each probe:", "",
@@ -288,6 +302,21 @@ def validate_hydrostatic(r, figdir):
     ax2.legend(fontsize=8)
     ax2.grid(alpha=0.3)
     lines += save_figure(fig, figdir, "hydrostatic.png", "hydrostatic")
+
+    # Information: the same tank with the initial lattice settled before t = 0 (time.settle).
+    sets = dict(cfg["set"], **HYDRO_SETTLE_SET)
+    outdir2, s2, cmd2 = r.run("hydrostatic_settled", "examples/hydrostatic.yaml", end, sets)
+    lines += ["Information, not a target: the same tank with its initial lattice settled before "
+              "t = 0 (`time.settle` = {settle:g} s, `time.settle_damping` = {damp:g} s; "
+              "docs/case-format.md).".format(settle=HYDRO_SETTLE_SET["time.settle"],
+                                             damp=HYDRO_SETTLE_SET["time.settle_damping"]), ""]
+    lines += run_info_lines("run", outdir2, s2, cmd2)
+    m2 = hydrostatic_metrics(outdir2, s2, t0, t1) if s2 is not None else None
+    if m2 is None:
+        return lines + ["No probe data in the window for the settled run.", ""]
+    lines += ["| metric | value | target | result |", "|---|---|---|---|"]
+    lines += [f"| {mm} | {v} | {tg} | {pf(ok)} |" for mm, v, tg, ok in m2["res"]]
+    lines.append("")
     return lines
 
 

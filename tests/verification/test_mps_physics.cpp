@@ -85,6 +85,46 @@ TEST(StillTank, HydrostaticPressureAndFlatSurface) {
   EXPECT_LT(u_max, 0.12);
 }
 
+namespace {
+double rms_fluid_speed(const ParticleSet& s) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Fluid) sum += norm2(s.velocity[i]), ++n;
+  return std::sqrt(sum / double(n));
+}
+}  // namespace
+
+TEST(StillTank, SettlingSpendsTheLatticeRearrangementBeforeTimeZero) {
+  // Released from its square lattice, still water rearranges under its own weight and sets
+  // itself in motion (tens of mm/s at l0 = 0.01 m, decaying over seconds). time.settle spends
+  // that motion before t = 0: the clock and step count stay at zero, and 0.4 s into the run
+  // the water moves far less than without settling.
+  const Case c = still_tank();
+  MpsSimulation plain(c), settled(c);
+  settled.settle(1.0, 0.1);
+  EXPECT_EQ(settled.time(), 0.0);
+  EXPECT_EQ(settled.steps(), 0);
+  for (MpsSimulation* sim : {&plain, &settled})
+    while (sim->time() < 0.4) sim->advance(sim->next_dt());
+  const double u_plain = rms_fluid_speed(plain.particles());
+  const double u_settled = rms_fluid_speed(settled.particles());
+  EXPECT_GT(u_plain, 0.01);  // the rearrangement this test is about
+  EXPECT_LT(u_settled, 0.5 * u_plain) << "plain " << u_plain << " m/s";
+  EXPECT_EQ(settled.lost_particles(), 0u);
+}
+
+TEST(Gravity, RampGrowsSmoothlyToTheCaseValue) {
+  Case c = still_tank();
+  c.time.gravity_ramp = 0.4;
+  const MpsSimulation sim(c);
+  EXPECT_DOUBLE_EQ(sim.gravity_at(0.0), 0.0);
+  EXPECT_NEAR(sim.gravity_at(0.2), 0.5 * c.gravity, 1e-12);  // (1 - cos(pi/2)) / 2
+  EXPECT_NEAR(sim.gravity_at(0.1), c.gravity * (1.0 - std::cos(M_PI / 4.0)) / 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(sim.gravity_at(0.4), c.gravity);
+  EXPECT_DOUBLE_EQ(sim.gravity_at(3.0), c.gravity);
+}
+
 TEST(CollapsingColumn, FrontSpeedVolumeAndEnergy) {
   const Case c = column(0.146 / 20);
   MpsSimulation sim(c);

@@ -125,8 +125,7 @@ HybridInterface::HybridInterface(const Case& c)
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
   damp_ = c.interface.short_wave_damping;
-  quadratic_ = c.interface.bernoulli != "linear";
-  displacement_ = c.interface.bernoulli == "second_order";
+  quadratic_ = c.interface.bernoulli == "quadratic";
   high_pass_.reset(node_x_.size(), c.interface.mean_flow_time);
   const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
   re_lap_ = ref.re_lap;
@@ -227,13 +226,6 @@ void HybridInterface::rates(const ParticleSet& s) {
     // The particle pressure holds the flow's dynamic pressure to all orders; at the (nearly
     // fixed) row the potential's Bernoulli equation then needs its quadratic term too.
     if (quadratic_) row_rate_[k] -= 0.5 * norm2(s.velocity[i]);
-    // The row particle sits zeta = z - z_rest off its node, which is fixed: the node's rate is
-    // the particle's less zeta d(dPhi/dt)/dz = zeta dw/dt, a second-order term whose mean,
-    // -<zeta dw/dt> = <w^2> over a period, is as large as the quadratic one's.
-    if (displacement_) {
-      const std::int32_t g = group_slot_[i];
-      row_rate_[k] -= (s.position[i].z - group_rest_[g]) * s.acceleration[i].z;
-    }
   }
 }
 
@@ -271,7 +263,8 @@ void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::V
   }
 }
 
-void HybridInterface::begin_step(ParticleSet& s, double dt) {
+void HybridInterface::begin_step(ParticleSet& s, double dt, double gravity) {
+  gravity_ = gravity;
   build_layout(s);
   if (implicit_) move(s, dt);  // predictor with the old velocity
   rates(s);
@@ -346,8 +339,9 @@ void HybridInterface::apply_implicit(std::span<const double> x, std::span<double
   }
 }
 
-void HybridInterface::finish_step(ParticleSet& s, double dt) {
+void HybridInterface::finish_step(ParticleSet& s, double dt, double gravity) {
   if (!implicit_) return;
+  gravity_ = gravity;
   rates(s);
   solve_velocities(dt);
   commit_potential(dt);

@@ -7,10 +7,7 @@
 //            [- (u_i^2 + w_i^2)/2 with interface.bernoulli = quadratic, the default: the MPS
 //            pressure holds the dynamic pressure to all orders, and without its quadratic
 //            counterpart the mean rate is biased where the velocity is large, under the wave
-//            maker, which drives a steady flow through the interface and carries the row off;
-//            interface.bernoulli = second_order also takes the row's offset zeta from its fixed
-//            node: - zeta dw/dt, whose mean <w^2> is as large (implicit coupling only, where
-//            the row's acceleration is known)]
+//            maker, which drives a steady flow through the interface and carries the row off]
 //   -> 3rd-order Lagrange interpolation to the fixed BEM nodes, then a filter (binomial,
 //      running average as in the paper, quadratic Savitzky-Golay, or none)
 //   -> Phi_nodes += dt * rate                (linearised Bernoulli, integrated in time)
@@ -132,7 +129,7 @@ class HybridInterface {
   /// Before the pressure solve; moves the group (the caller must not). Explicit: Phi advances
   /// with the present pressure, the group gets the new velocity and moves with it. Implicit: the
   /// group moves with its old velocity and gets the acceleration to v_ref (see above).
-  void begin_step(ParticleSet& s, double dt);
+  void begin_step(ParticleSet& s, double dt, double gravity);
 
   /// Implicit only, after the PPE is assembled: the rows that see dummies of the group and
   /// their coefficients d(b_i)/d(v_j) through the dummies' pressure.
@@ -143,7 +140,7 @@ class HybridInterface {
 
   /// After the pressure solve. Implicit: Phi committed with the new pressure, new velocity of the
   /// group, positions corrected. Explicit: nothing.
-  void finish_step(ParticleSet& s, double dt);
+  void finish_step(ParticleSet& s, double dt, double gravity);
 
   const std::vector<double>& node_x() const { return node_x_; }
   /// The potential at node k as the BEM sees it (with interface.mean_flow_time, high-passed).
@@ -204,8 +201,7 @@ class HybridInterface {
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
   bool damp_ = true;
-  bool quadratic_ = true;  ///< interface.bernoulli != "linear"
-  bool displacement_ = false;  ///< interface.bernoulli == "second_order"
+  bool quadratic_ = true;  ///< interface.bernoulli == "quadratic"
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time
   /// Commits the step's potential (phi_eigen_ was solved with the present nodal_ rate): the
   /// short-wave damping, and with mean_flow_time the running means of rate and potential.

@@ -44,7 +44,7 @@ struct PressureParameters {
   double tolerance = 1.0e-8;         ///< relative residual ||r||/||b|| at which the solve stops [-]
   int max_iterations = 2000;         ///< solve fails beyond this many iterations [-]
   /// Size of the system from which solver "auto" preconditions with AMG instead of Jacobi [-]
-  long amg_min_rows = 8000;
+  long amg_min_rows = 4000;
   int amg_reuse = 8;                 ///< time steps one AMG hierarchy serves at most [-]
   /// Source term of the PPE: "number_density" (Koshizuka et al. 1998) or "mixed" (velocity
   /// divergence plus a weighted number-density term, Tanaka & Masunaga 2010).
@@ -61,6 +61,11 @@ struct TimeParameters {
   double cfl = 0.2;              ///< Courant number: dt <= cfl * l0 / u_max [-]
   double output_interval = 0.05; ///< time between particle (VTU) frames [s]
   double probe_interval = 0.01;  ///< time between probe samples [s]
+  /// Gravity grows from 0 to its value over this time, g (1 - cos(pi t / T)) / 2 (0: from the
+  /// start) [s]
+  double gravity_ramp = 0.0;
+  double settle = 0.0;          ///< settling of the initial lattice before t = 0 [s]
+  double settle_damping = 0.0;  ///< its velocity damping time (0: velocity zeroed each step) [s]
 };
 
 /// A block of fluid: a closed polygon filled with particles on the lattice.

@@ -145,6 +145,9 @@ void read_time(MapReader& r, TimeParameters& t) {
   t.end = r.required_number("end", greater_than(0.0));
   t.dt = r.number("dt", t.dt, at_least(0.0));
   t.dt_max = r.number("dt_max", t.dt_max, greater_than(0.0));
+  t.gravity_ramp = r.number("gravity_ramp", t.gravity_ramp, at_least(0.0));
+  t.settle = r.number("settle", t.settle, at_least(0.0));
+  t.settle_damping = r.number("settle_damping", t.settle_damping, at_least(0.0));
   t.cfl = r.number("cfl", t.cfl, between(0.0, false, 1.0, true));
   t.output_interval = r.number("output_interval", t.output_interval, greater_than(0.0));
   t.probe_interval = r.number("probe_interval", t.probe_interval, greater_than(0.0));
@@ -262,7 +265,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.coupling = r.choice("coupling", in.coupling, {"implicit", "explicit"});
   in.relaxation_time = r.number("relaxation_time", in.relaxation_time, at_least(0.0));
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
-  in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic", "second_order"});
+  in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
   r.finish();
   if (!r.dry_run() && in.smoothing_width % 2 == 0)
@@ -574,6 +577,9 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "cfl", c.time.cfl);
   emit_number(out, "output_interval", c.time.output_interval);
   emit_number(out, "probe_interval", c.time.probe_interval);
+  emit_number(out, "gravity_ramp", c.time.gravity_ramp);
+  emit_number(out, "settle", c.time.settle);
+  emit_number(out, "settle_damping", c.time.settle_damping);
   out << YAML::EndMap;
 
   out << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap;

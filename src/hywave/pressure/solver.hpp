@@ -41,7 +41,7 @@ std::vector<std::string> pressure_solver_names();
 struct SolverOptions {
   double tolerance = 1e-8;  ///< relative residual at which a solve stops
   int max_iterations = 2000;
-  long amg_min_rows = 8000;  ///< "auto" preconditions with AMG from this many rows on
+  long amg_min_rows = 4000;  ///< "auto" preconditions with AMG from this many rows on
   int amg_reuse = 1;          ///< solves one AMG hierarchy serves at most
 };
 

@@ -1,10 +1,10 @@
 #include "hywave/stepper/mps_simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "hywave/errors.hpp"
 #include "hywave/geometry/lattice.hpp"
@@ -30,11 +30,11 @@ MpsSimulation::MpsSimulation(const Case& c)
     : case_(c),
       ref_(mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian)),
       particles_(geometry::generate_particles(c)),
-      solver_(pressure::make_pressure_solver(
-          c.pressure.solver, {.tolerance = c.pressure.tolerance,
-                              .max_iterations = c.pressure.max_iterations,
-                              .amg_min_rows = c.pressure.amg_min_rows,
-                              .amg_reuse = c.pressure.amg_reuse})) {
+      solver_(pressure::make_pressure_solver(c.pressure.solver,
+                                             {.tolerance = c.pressure.tolerance,
+                                              .max_iterations = c.pressure.max_iterations,
+                                              .amg_min_rows = c.pressure.amg_min_rows,
+                                              .amg_reuse = c.pressure.amg_reuse})) {
   n_fluid_initial_ = particles_.count(Kind::Fluid);
   if (c.hybrid) interface_ = std::make_unique<coupling::HybridInterface>(c);
   if (c.wavemaker.enabled) plunger_ = std::make_unique<wavemakers::PlungerMotion>(c.wavemaker);
@@ -105,7 +105,7 @@ void MpsSimulation::move_solids(double dt) {
     s.position[i] += s.velocity[i] * dt;
   }
   // The interface row moves with the lower region (seed eq. 4, Fig. 3; coupling/interface.hpp).
-  if (interface_) interface_->begin_step(s, dt);
+  if (interface_ && !settling_) interface_->begin_step(s, dt, gravity_);
 }
 
 namespace {
@@ -131,20 +131,44 @@ class CoupledPpeOperator final : public pressure::LinearOperator {
 };
 }  // namespace
 
+double MpsSimulation::gravity_at(double t) const {
+  const double ramp = case_.time.gravity_ramp;
+  if (ramp <= 0.0 || t >= ramp) return case_.gravity;
+  return case_.gravity * 0.5 * (1.0 - std::cos(M_PI * std::max(t, 0.0) / ramp));
+}
+
+void MpsSimulation::settle(double duration, double damping_time) {
+  settling_ = true;
+  const double tau = damping_time > 0.0 ? damping_time : 0.0;
+  for (double t = 0.0; t < duration;) {
+    const double dt = next_dt();
+    advance(dt);
+    t += dt;
+    // Kinetic damping: the fluid keeps a share exp(-dt/tau) of its velocity (none for tau 0).
+    const double keep = tau > 0.0 ? std::exp(-dt / tau) : 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (particles_.kind[i] == Kind::Fluid) particles_.velocity[i] *= keep;
+  }
+  settling_ = false;
+  last_dt_ = 0.0;
+  times_ = PhaseTimes{};
+}
+
 StepReport MpsSimulation::advance(double dt) {
   StepReport rep;
   rep.dt = dt;
   ParticleSet& s = particles_;
   const Case& c = case_;
 
-  refresh_neighbors();  // cell-sorted particles, list with skin
+  gravity_ = gravity_at(time_ + 0.5 * dt);  // time.gravity_ramp
+  refresh_neighbors();                      // cell-sorted particles, list with skin
   {
     ScopedTimer t(times_.solids);
     move_solids(dt);  // interface (BEM velocity) and wave maker (prescribed) to t + dt
   }
   {
     ScopedTimer t(times_.explicit_step);
-    mps::explicit_step(s, neighbors_, ref_, c.fluid.kinematic_viscosity, c.gravity, dt,
+    mps::explicit_step(s, neighbors_, ref_, c.fluid.kinematic_viscosity, gravity_, dt,
                        scratch_vec_);  // u*, r*: gravity + viscosity
     mps::collisions(s, neighbors_, c.mps.collision_distance * c.spacing,
                     c.mps.collision_restitution, dt, scratch_vec_);  // too-close pairs
@@ -153,13 +177,12 @@ StepReport MpsSimulation::advance(double dt) {
   }
   {
     ScopedTimer t(times_.ppe_assembly);
-    pressure::assemble_ppe(s, neighbors_, ref_, c.pressure, c.fluid.density, c.gravity, dt,
-                           ppe_);
+    pressure::assemble_ppe(s, neighbors_, ref_, c.pressure, c.fluid.density, gravity_, dt, ppe_);
   }
   {
     ScopedTimer t(times_.ppe_solve);
     pressure::SolveInfo info;
-    if (interface_ && interface_->implicit()) {
+    if (interface_ && interface_->implicit() && !settling_) {
       // (A - C) P = b - C P^n: the interface velocity responds to the pressure change.
       interface_->prepare_implicit(s, neighbors_, ppe_, dt);
       interface_->apply_implicit(ppe_.x, ppe_.b);  // x holds P^n (warm start)
@@ -179,20 +202,22 @@ StepReport MpsSimulation::advance(double dt) {
             time_, steps_ + 1));
     pressure::scatter_pressure(ppe_, c.pressure, s);
   }
-  if (interface_) {
+  if (interface_ && !settling_) {
     ScopedTimer t(times_.solids);
-    interface_->finish_step(s, dt);  // implicit: Phi and the interface velocity at t + dt
+    interface_->finish_step(s, dt, gravity_);  // implicit: Phi and the interface velocity at t + dt
   }
   {
     ScopedTimer t(times_.correction);
-    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, c.gravity, dt,
+    mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, gravity_, dt,
                              c.mps.pressure_gradient, scratch_vec_, scratch_dbl_);
     if (c.mps.shifting == "fickian")
       mps::particle_shifting(s, neighbors_, ref_, c.mps.shifting_coefficient, 0.1 * c.spacing,
                              scratch_vec_, shift_vec_, shift_du_);
   }
-  time_ += dt;
-  ++steps_;
+  if (!settling_) {
+    time_ += dt;
+    ++steps_;
+  }
   last_dt_ = dt;
   rep.lost = remove_lost_particles();
   return rep;
@@ -210,8 +235,8 @@ std::size_t MpsSimulation::remove_lost_particles() {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 r = s.position[i];
     const bool bad = !is_finite(r) || !is_finite(s.velocity[i]);
-    const bool outside = r.x < domain_.x_min || r.x > domain_.x_max || r.z < domain_.z_min ||
-                         r.z > domain_.z_max;
+    const bool outside =
+        r.x < domain_.x_min || r.x > domain_.x_max || r.z < domain_.z_min || r.z > domain_.z_max;
     if (s.kind[i] != Kind::Fluid) {
       if (bad)
         throw SimulationError(fmt::format("{} particle {} has a non-finite state at t = {:.6g} s",
@@ -223,9 +248,8 @@ std::size_t MpsSimulation::remove_lost_particles() {
             "{} particle {} of a moving {} left the domain at t = {:.6g} s: it is at (x, z) = "
             "({:.4g}, {:.4g}) m; the {} is unstable",
             kind_name(s.kind[i]), s.id[i],
-            s.group[i] == geometry::kInterfaceGroup ? "MPS/BEM interface" : "wave maker",
-            time_, r.x, r.z,
-            s.group[i] == geometry::kInterfaceGroup ? "coupling" : "wave maker motion"));
+            s.group[i] == geometry::kInterfaceGroup ? "MPS/BEM interface" : "wave maker", time_,
+            r.x, r.z, s.group[i] == geometry::kInterfaceGroup ? "coupling" : "wave maker motion"));
       continue;
     }
     if (bad || outside) {

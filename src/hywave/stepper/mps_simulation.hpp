@@ -23,11 +23,11 @@ struct PhaseTimes {
 };
 
 struct StepReport {
-  double dt = 0.0;            ///< step taken [s]
+  double dt = 0.0;  ///< step taken [s]
   int ppe_iterations = 0;
   double ppe_residual = 0.0;  ///< relative residual reached
   bool ppe_converged = true;
-  std::size_t lost = 0;       ///< fluid particles removed in this step
+  std::size_t lost = 0;  ///< fluid particles removed in this step
 };
 
 class MpsSimulation {
@@ -42,6 +42,12 @@ class MpsSimulation {
   /// One step of seed Fig. 2. Throws SimulationError when the state becomes invalid.
   StepReport advance(double dt);
 
+  /// Lets the initial lattice settle before t = 0 (time.settle): steps with walls, wave maker and
+  /// interface held still and the fluid's velocity damped after each step (to zero when
+  /// damping_time is 0), so that the lattice's own rearrangement under gravity is spent before
+  /// the run starts. The clock, step count and phase timers stay at zero.
+  void settle(double duration, double damping_time);
+
   const Case& case_def() const { return case_; }
   const ParticleSet& particles() const { return particles_; }
   const NeighborList& neighbors() const { return neighbors_; }
@@ -49,6 +55,8 @@ class MpsSimulation {
   const PhaseTimes& phase_times() const { return times_; }
   PhaseTimes& phase_times() { return times_; }
   double time() const { return time_; }
+  /// Gravity at time t: case gravity, grown over time.gravity_ramp by g (1 - cos(pi t / T)) / 2.
+  double gravity_at(double t) const;
   long steps() const { return steps_; }
   std::size_t lost_particles() const { return lost_total_; }
   std::size_t initial_fluid_particles() const { return n_fluid_initial_; }
@@ -74,6 +82,8 @@ class MpsSimulation {
   LimitParameters domain_;
 
   double time_ = 0.0;
+  double gravity_ = 0.0;
+  bool settling_ = false;  ///< gravity of the step being taken (time.gravity_ramp) [m/s^2]
   long steps_ = 0;
   double last_dt_ = 0.0;
   double cutoff_ = 0.0;  // neighbour-list radius: largest influence radius plus a skin [m]

@@ -1,10 +1,10 @@
 #include "hywave/stepper/runner.hpp"
 
-#include <chrono>
-#include <cmath>
+#include <fmt/format.h>
 #include <omp.h>
 
-#include <fmt/format.h>
+#include <chrono>
+#include <cmath>
 
 #include "hywave/errors.hpp"
 #include "hywave/io/atomic_file.hpp"
@@ -92,7 +92,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   const auto& out = options.outdir;
   std::error_code ec;
   std::filesystem::create_directories(out / "frames", ec);
-  if (ec) throw IoError(fmt::format("{}: cannot create output folder: {}", out.string(), ec.message()));
+  if (ec)
+    throw IoError(fmt::format("{}: cannot create output folder: {}", out.string(), ec.message()));
   io::write_file_atomic(out / "case.yaml", resolved_case_yaml(c));
   io::write_file_atomic(out / "probes.json", probe_set.definitions_json());
 
@@ -139,6 +140,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   const double eps = 1e-9 * std::max(1.0, t_end);
   double next_frame = c.time.output_interval, next_probe = c.time.probe_interval;
   try {
+    if (c.time.settle > 0.0) sim.settle(c.time.settle, c.time.settle_damping);  // before t = 0
     sample_probes();
     write_frame();
     while (sim.time() < t_end - eps) {
@@ -188,9 +190,10 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   }
   const std::string msg =
       st.ppe_unconverged
-          ? fmt::format("completed; the pressure solve missed its tolerance in {} steps (worst "
-                        "relative residual {:.2e})",
-                        st.ppe_unconverged, st.ppe_worst_residual)
+          ? fmt::format(
+                "completed; the pressure solve missed its tolerance in {} steps (worst "
+                "relative residual {:.2e})",
+                st.ppe_unconverged, st.ppe_worst_residual)
           : "completed";
   write_summary("completed", msg);
   return {true, msg, out / "summary.json"};

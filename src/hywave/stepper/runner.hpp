@@ -11,8 +11,8 @@
 namespace hywave {
 
 struct Progress {
-  double time = 0.0;            ///< simulated time reached [s]
-  double end_time = 0.0;        ///< [s]
+  double time = 0.0;      ///< simulated time reached [s]
+  double end_time = 0.0;  ///< [s]
   long steps = 0;
   std::size_t particles = 0;
   int ppe_iterations = 0;       ///< of the last step
@@ -42,7 +42,7 @@ RunResult run_case(const Case& c, const RunOptions& options);
 struct CaseEstimate {
   std::size_t fluid = 0, wall = 0, dummy = 0;
   mps::ReferenceValues ref;
-  double first_dt = 0.0;   ///< [s]
+  double first_dt = 0.0;  ///< [s]
   double estimated_steps = 0.0;
   double estimated_seconds = 0.0;  ///< wall time from a few timed steps, times the steps [s]
 };
