@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "hywave/io/case_loader.hpp"
@@ -50,6 +51,10 @@ double fitted_phase(const std::vector<double>& t, const std::vector<double>& eta
 // of gauges, 76 spacings per wavelength; measured +4.6%). The full channels are measured by
 // scripts/validate.py. Before the interface row moved vertically only, this came out 18% long.
 TEST(HybridChannel, WavelengthMatchesLinearTheory) {
+  // A small wave (plunger amplitude 1 cm, height about 2 cm, k A ~ 0.08), so that the Stokes
+  // correction to linear dispersion, (k A)^2, stays under 1 %: with 2 cm the wave alone is 3 %
+  // longer than linear theory, and the run-to-run noise of this short record (about 1.5 %,
+  // e.g. between the Jacobi and AMG pressure solvers) took it past the tolerance.
   const double T = 0.7, h = 0.5;
   const Case c = load_case_from_string(
       "spacing: 0.01\n"
@@ -58,7 +63,7 @@ TEST(HybridChannel, WavelengthMatchesLinearTheory) {
       "geometry: {channel: {length: 3.0, depth: 0.5, wall_height: 0.12}}\n"
       "hybrid: true\n"
       "interface: {depth: 0.15}\n"
-      "wavemaker: {period: 0.7, amplitude: 0.02, ramp_periods: 1, draft: 0.08, width: 0.3}\n",
+      "wavemaker: {period: 0.7, amplitude: 0.01, ramp_periods: 1, draft: 0.08, width: 0.3}\n",
       "short_channel.yaml");
   MpsSimulation sim(c);
   ASSERT_NE(sim.hybrid_interface(), nullptr);
@@ -97,6 +102,9 @@ TEST(HybridChannel, WavelengthMatchesLinearTheory) {
   }
   const double n = static_cast<double>(xs.size());
   const double k_measured = (n * sxp - sx * sp) / (n * sxx - sx * sx);
+  std::printf("[ measured ] wavelength %.4f m, linear theory %.4f m (%+.2f %%)\n",
+              2 * std::numbers::pi / k_measured, 2 * std::numbers::pi / k,
+              100 * (k / k_measured - 1));
   EXPECT_NEAR(k_measured / k, 1.0, 0.06) << "wavelength " << 2 * std::numbers::pi / k_measured
                                          << " m, linear theory " << 2 * std::numbers::pi / k;
 }
