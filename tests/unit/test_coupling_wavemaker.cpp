@@ -58,9 +58,10 @@ TEST(InterfaceFilters, RunningAverageIsTheWindowMean) {
 // sees for a rate r(t) integrated with the stepper's dt is (s tau/(1 + s tau))^2 (1/s) r.
 namespace {
 /// Integrates one node's rate r(t) through the filter; returns the seen potential at each step.
-std::vector<double> run_high_pass(double tau, double dt, int steps, auto rate) {
+std::vector<double> run_high_pass(double tau, double dt, int steps, auto rate,
+                                  double window = 0.0) {
   coupling::SteadyFlowHighPass hp;
-  hp.reset(1, tau);
+  hp.reset(1, tau, window);
   double phi = 0.0;
   std::vector<double> seen;
   for (int n = 0; n < steps; ++n) {
@@ -114,6 +115,42 @@ TEST(SteadyFlowHighPass, WavesPassWithSmallPhaseLead) {
   EXPECT_NEAR(amp / amp0, wt * wt / (1 + wt * wt), 1e-3);
   EXPECT_NEAR(phase - phase0, 2 * std::atan(1 / wt), 1e-3);
   EXPECT_LT(phase - phase0, 0.035);  // ~1.8 degrees at T = 1 s
+}
+
+TEST(SteadyFlowHighPass, PeriodicMeanRemovesASteadyBiasWithinAPeriod) {
+  // interface.mean_flow_filter = periodic: a constant bias is gone one window after it appears.
+  const double window = 0.7, dt = 1e-3, r0 = 0.005;
+  const auto seen = run_high_pass(0.0, dt, 5000, [&](double) { return r0; }, window);
+  double late = 0.0;
+  for (int n = 2000; n < 5000; ++n) late = std::max(late, std::abs(seen[n]));
+  EXPECT_LT(late, 1e-6 * r0 * window);
+  const auto plain = run_high_pass(0.0, dt, 5000, [&](double) { return r0; });
+  EXPECT_NEAR(plain.back(), r0 * 5.0, 1e-9);  // unfiltered: grows without bound
+}
+
+TEST(SteadyFlowHighPass, PeriodicMeanPassesTheWaveMakersPeriodUnchanged) {
+  // A wave at the window's period, or at a harmonic, averages to zero over the window: through
+  // the filter the potential is the plain integral (after the first window), in amplitude and
+  // phase, unlike the exponential filter's phase lead. dt does not divide the bin width, so
+  // steps straddle bin boundaries.
+  const double T = 0.7, dt = 1.1e-3, w = 2 * std::numbers::pi / T;
+  const int steps = 6000;
+  for (double harmonic : {1.0, 2.0}) {
+    auto wave = [&](double t) { return std::cos(harmonic * w * t) + 0.3 * std::sin(w * t); };
+    const auto seen = run_high_pass(0.0, dt, steps, wave, T);
+    const auto plain = run_high_pass(0.0, dt, steps, wave);
+    // The plain integral's own mean over a period (its integration constant) is what the filter
+    // removes: compare the two after subtracting it.
+    double mean_plain = 0.0;
+    const int per = static_cast<int>(std::lround(T / dt));
+    for (int n = steps - per; n < steps; ++n) mean_plain += plain[n] / per;
+    double worst = 0.0, scale = 0.0;
+    for (int n = steps - 3 * per; n < steps; ++n) {
+      worst = std::max(worst, std::abs(seen[n] - (plain[n] - mean_plain)));
+      scale = std::max(scale, std::abs(plain[n] - mean_plain));
+    }
+    EXPECT_LT(worst, 5e-3 * scale) << "harmonic " << harmonic;
+  }
 }
 
 TEST(PlungerMotion, RampedSineWithConsistentVelocity) {

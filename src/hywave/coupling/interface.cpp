@@ -88,6 +88,63 @@ void damp_short_waves(std::vector<double>& phi, std::vector<double>& work) {
   for (std::size_t i = 0; i < n; ++i) phi[i] -= d1[i] - bd[i];  // phi - (I - B)^2 phi
 }
 
+void SteadyFlowHighPass::reset(std::size_t nodes, double tau, double window) {
+  tau_ = window > 0.0 ? 0.0 : tau;
+  window_ = window;
+  rate_mean_.assign(nodes, 0.0);
+  phi_mean_.assign(nodes, 0.0);
+  bin_rate_.assign(window > 0.0 ? nodes : 0, 0.0);
+  bin_phi_ = bin_rate_;
+  ring_rate_.assign(window > 0.0 ? nodes * kBins : 0, 0.0);
+  ring_phi_ = ring_rate_;
+  bin_time_ = 0.0;
+  head_ = filled_ = 0;
+}
+
+void SteadyFlowHighPass::update(std::span<const double> raw_rate, std::span<const double> phi,
+                                double dt) {
+  if (tau_ > 0.0) {
+    const double a = std::min(1.0, dt / tau_);
+    for (std::size_t k = 0; k < rate_mean_.size(); ++k) {
+      rate_mean_[k] += a * (raw_rate[k] - rate_mean_[k]);
+      phi_mean_[k] += a * (phi[k] - phi_mean_[k]);
+    }
+    return;
+  }
+  if (window_ <= 0.0) return;
+  // The step's values held over its dt, split between bins where it straddles a boundary.
+  const double width = window_ / kBins;
+  for (double left = dt; left > 0.0;) {
+    const double take = std::min(left, width - bin_time_);
+    for (std::size_t k = 0; k < bin_rate_.size(); ++k) {
+      bin_rate_[k] += take * raw_rate[k];
+      bin_phi_[k] += take * phi[k];
+    }
+    bin_time_ += take;
+    left -= take;
+    if (bin_time_ >= width * (1.0 - 1e-12)) push_bin();
+  }
+}
+
+void SteadyFlowHighPass::push_bin() {
+  const std::size_t n = bin_rate_.size();
+  std::copy(bin_rate_.begin(), bin_rate_.end(), ring_rate_.begin() + head_ * n);
+  std::copy(bin_phi_.begin(), bin_phi_.end(), ring_phi_.begin() + head_ * n);
+  std::fill(bin_rate_.begin(), bin_rate_.end(), 0.0);
+  std::fill(bin_phi_.begin(), bin_phi_.end(), 0.0);
+  bin_time_ = 0.0;
+  head_ = (head_ + 1) % kBins;
+  filled_ = std::min(filled_ + 1, kBins);
+  // Means over the complete bins (the whole window once it has filled), summed afresh.
+  const double span = filled_ * window_ / kBins;
+  for (std::size_t k = 0; k < n; ++k) {
+    double sr = 0.0, sp = 0.0;
+    for (int b = 0; b < filled_; ++b) sr += ring_rate_[b * n + k], sp += ring_phi_[b * n + k];
+    rate_mean_[k] = sr / span;
+    phi_mean_[k] = sp / span;
+  }
+}
+
 bem::BoundaryMesh channel_lower_region(double lx, double h, double d, double l0) {
   const double d_bem = bem_interface_depth(d, l0);
   const int n_interface = std::max(8, static_cast<int>(std::lround(lx / l0)));
@@ -126,7 +183,8 @@ HybridInterface::HybridInterface(const Case& c)
   relaxation_time_ = c.interface.relaxation_time;
   damp_ = c.interface.short_wave_damping;
   quadratic_ = c.interface.bernoulli == "quadratic";
-  high_pass_.reset(node_x_.size(), c.interface.mean_flow_time);
+  high_pass_.reset(node_x_.size(), c.interface.mean_flow_time,
+                   c.interface.mean_flow_filter == "periodic" ? c.wavemaker.period : 0.0);
   const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
   re_lap_ = ref.re_lap;
   lap_coef_ = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap);

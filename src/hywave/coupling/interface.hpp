@@ -90,34 +90,35 @@ inline double bem_interface_depth(double d, double l0) { return d + 0.5 * l0; }
 bem::BoundaryMesh channel_lower_region(double lx, double h, double d, double l0);
 
 /// The high-pass of interface.mean_flow_time (see above), node by node: the rate has its running
-/// mean removed before it is integrated into phi, and the BEM sees phi less its running mean,
-/// i.e. (s tau / (1 + s tau))^2 applied to the integrated rate. Running means are exponential
-/// with weight min(1, dt/tau) per step. tau = 0: everything passes unchanged.
+/// mean removed before it is integrated into phi, and the BEM sees phi less its running mean.
+/// Two kinds of running mean (interface.mean_flow_filter):
+///  * exponential, time constant tau (weight min(1, dt/tau) per step): (s tau / (1 + s tau))^2
+///    on the integrated rate, a phase lead 2/(omega tau) on waves;
+///  * periodic: the mean over the last `window` seconds (one wave-maker period), kept as kBins
+///    bins of window/kBins: a wave at the wave maker's period or any of its harmonics averages
+///    to exactly zero over the window, so it passes with neither gain nor phase error, while a
+///    steady bias is gone one window after it appears.
+/// tau = 0 and window = 0: everything passes unchanged.
 class SteadyFlowHighPass {
  public:
-  void reset(std::size_t nodes, double tau) {
-    tau_ = tau;
-    rate_mean_.assign(nodes, 0.0);
-    phi_mean_.assign(nodes, 0.0);
-  }
-  bool enabled() const { return tau_ > 0.0; }
+  static constexpr int kBins = 32;
+  void reset(std::size_t nodes, double tau, double window = 0.0);
+  bool enabled() const { return tau_ > 0.0 || window_ > 0.0; }
   /// The rate to integrate at node k for a raw rate r.
   double rate(std::size_t k, double r) const { return enabled() ? r - rate_mean_[k] : r; }
   /// The potential the BEM sees at node k for the integrated potential phi.
   double seen(std::size_t k, double phi) const { return enabled() ? phi - phi_mean_[k] : phi; }
   /// After a step: the running means take the step's raw rate and integrated potential.
-  void update(std::span<const double> raw_rate, std::span<const double> phi, double dt) {
-    if (!enabled()) return;
-    const double a = std::min(1.0, dt / tau_);
-    for (std::size_t k = 0; k < rate_mean_.size(); ++k) {
-      rate_mean_[k] += a * (raw_rate[k] - rate_mean_[k]);
-      phi_mean_[k] += a * (phi[k] - phi_mean_[k]);
-    }
-  }
+  void update(std::span<const double> raw_rate, std::span<const double> phi, double dt);
 
  private:
-  double tau_ = 0.0;
+  void push_bin();
+  double tau_ = 0.0, window_ = 0.0;
   std::vector<double> rate_mean_, phi_mean_;
+  // periodic: integrals over the bin being filled, and the ring of the last kBins complete ones
+  std::vector<double> bin_rate_, bin_phi_, ring_rate_, ring_phi_;
+  double bin_time_ = 0.0;
+  int head_ = 0, filled_ = 0;
 };
 
 class HybridInterface {

@@ -267,6 +267,8 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
   in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
+  in.mean_flow_filter =
+      r.choice("mean_flow_filter", in.mean_flow_filter, {"exponential", "periodic"});
   r.finish();
   if (!r.dry_run() && in.smoothing_width % 2 == 0)
     r.fail("smoothing_width", fmt::format("must be odd (got {})", in.smoothing_width));
@@ -349,6 +351,10 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                                       "implicit MPS/BEM coupling (interface.coupling = implicit) "
                                       "does not give; use auto or bicgstab_{}",
                                       c.pressure.solver, c.pressure.solver.substr(3)));
+  if (!root.dry_run() && c.hybrid && c.interface.mean_flow_filter == "periodic" &&
+      !c.wavemaker.enabled)
+    root.fail("interface", "interface.mean_flow_filter periodic averages over the wave maker's "
+                           "period, and this case has no wave maker; use exponential");
   if (!root.dry_run() && c.pressure.solver.ends_with("_amg") && !pressure::amg_available())
     root.fail("pressure", fmt::format("pressure.solver {} needs hypre, which this hywave was "
                                       "built without: install libhypre-dev (make deps does) and "
@@ -649,6 +655,7 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::Key << "short_wave_damping" << YAML::Value << c.interface.short_wave_damping;
   emit_name(out, "bernoulli", c.interface.bernoulli);
   emit_number(out, "mean_flow_time", c.interface.mean_flow_time);
+  emit_name(out, "mean_flow_filter", c.interface.mean_flow_filter);
   out << YAML::EndMap;
   if (c.wavemaker.enabled) {
     out << YAML::Key << "wavemaker" << YAML::Value << YAML::BeginMap;
