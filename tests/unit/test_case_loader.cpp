@@ -261,9 +261,21 @@ TEST(CaseLoaderErrors, BadEnum) {
   expect_error(edited("  negative: allow", "  negative: zero"),
                {"case.yaml", 7, "pressure.negative", "expected one of: clamp, allow"});
   expect_error(edited("  negative: allow", "  solver: magic"),
-               {"case.yaml", 7, "pressure.solver", "expected one of: auto, bicgstab_amg, bicgstab_jacobi, cg_amg, cg_jacobi"});
+               {"case.yaml", 7, "pressure.solver",
+                "expected one of: auto, bicgstab_amg, bicgstab_jacobi, cg_amg, cg_jacobi"});
   expect_error(edited("kind: front}", "kind: speed}"),
                {"case.yaml", 23, "probes[2].kind", "expected one of: pressure, elevation, front"});
+}
+
+TEST(CaseLoaderErrors, PeriodicMeanFlowFilterNeedsAWaveMaker) {
+  const std::string channel =
+      "spacing: 0.01\n"
+      "time: {end: 1.0}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.5}}\n"
+      "hybrid: true\n"
+      "interface: {mean_flow_filter: periodic}\n";
+  expect_error(channel, {"case.yaml", 5, "interface", "no wave maker"});
+  EXPECT_NO_THROW(load(channel + "wavemaker: {period: 1.0, amplitude: 0.02}\n"));
 }
 
 TEST(CaseLoaderErrors, ProbeNames) {

@@ -84,7 +84,7 @@ TEST(SteadyFlowHighPass, SteadyBiasDrivesNoLastingFlow) {
   for (double v : seen) peak = std::max(peak, v);
   EXPECT_NEAR(peak, r0 * tau / std::exp(1.0), 0.01 * r0 * tau);
   EXPECT_NEAR(seen[9999], r0 * 10.0 * std::exp(-1.0), 0.01 * r0 * tau);  // t = tau
-  EXPECT_LT(std::abs(seen.back()), 1e-3 * r0 * tau);                       // t = 10 tau
+  EXPECT_LT(std::abs(seen.back()), 1e-3 * r0 * tau);                     // t = 10 tau
   // Without the filter the same bias accumulates without bound.
   const auto plain = run_high_pass(0.0, dt, 100000, [&](double) { return r0; });
   EXPECT_NEAR(plain.back(), r0 * 100.0, 1e-9);
@@ -120,7 +120,8 @@ TEST(SteadyFlowHighPass, WavesPassWithSmallPhaseLead) {
 TEST(SteadyFlowHighPass, PeriodicMeanRemovesASteadyBiasWithinAPeriod) {
   // interface.mean_flow_filter = periodic: a constant bias is gone one window after it appears.
   const double window = 0.7, dt = 1e-3, r0 = 0.005;
-  const auto seen = run_high_pass(0.0, dt, 5000, [&](double) { return r0; }, window);
+  const auto seen = run_high_pass(
+      0.0, dt, 5000, [&](double) { return r0; }, window);
   double late = 0.0;
   for (int n = 2000; n < 5000; ++n) late = std::max(late, std::abs(seen[n]));
   EXPECT_LT(late, 1e-6 * r0 * window);
@@ -163,8 +164,7 @@ TEST(PlungerMotion, RampedSineWithConsistentVelocity) {
   EXPECT_DOUBLE_EQ(m.velocity(0.0), 0.0);
   EXPECT_DOUBLE_EQ(m.ramp(1.6), 1.0);
   // After the ramp: the pure sine.
-  EXPECT_NEAR(m.displacement(2.0 + 0.2), 0.025 * std::sin(2 * std::numbers::pi * 2.2 / 0.8),
-              1e-15);
+  EXPECT_NEAR(m.displacement(2.0 + 0.2), 0.025 * std::sin(2 * std::numbers::pi * 2.2 / 0.8), 1e-15);
   // velocity is the derivative of displacement, during and after the ramp.
   for (double t : {0.1, 0.7, 1.59, 1.61, 3.3}) {
     const double h = 1e-6;

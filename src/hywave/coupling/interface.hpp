@@ -190,26 +190,26 @@ class HybridInterface {
   std::vector<std::uint32_t> row_particles_;  // the row's wall particles, by increasing x
   std::vector<double> row_x_, row_rate_;
   std::vector<std::pair<double, std::uint32_t>> samples_;  // (x, row index), built and sorted
-  std::vector<std::uint32_t> sample_of_;      // interpolation samples: row index, x (sorted)
+  std::vector<std::uint32_t> sample_of_;  // interpolation samples: row index, x (sorted)
   std::vector<double> sample_x_;
   mutable std::vector<double> sample_values_;
-  std::vector<std::int32_t> node_first_;      // Lagrange stencils samples -> nodes
+  std::vector<std::int32_t> node_first_;  // Lagrange stencils samples -> nodes
   std::vector<std::array<double, 4>> node_w_;
   std::vector<std::uint32_t> group_particles_;  // every particle of the group (wall + dummy)
   std::vector<std::int32_t> group_first_;       // Lagrange stencils nodes -> group particles
   std::vector<std::array<double, 4>> group_w_;
-  std::vector<std::int32_t> group_slot_;        // particle -> index in group_particles_ or -1
+  std::vector<std::int32_t> group_slot_;  // particle -> index in group_particles_ or -1
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
   bool damp_ = true;
-  bool quadratic_ = true;  ///< interface.bernoulli == "quadratic"
+  bool quadratic_ = true;         ///< interface.bernoulli == "quadratic"
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time
   /// Commits the step's potential (phi_eigen_ was solved with the present nodal_ rate): the
   /// short-wave damping, and with mean_flow_time the running means of rate and potential.
   void commit_potential(double dt);
   std::vector<double> damp_work_;
-  std::vector<double> rest_z_by_id_;           // height at rest of each group particle, by id
-  std::vector<double> group_rest_, group_z_;   // per group particle: at rest, at layout time
+  std::vector<double> rest_z_by_id_;          // height at rest of each group particle, by id
+  std::vector<double> group_rest_, group_z_;  // per group particle: at rest, at layout time
   mutable std::vector<double> nodal_raw_, nodal_;
 
   // Implicit term: rows of the PPE coupled to the group, entries (group slot, coefficient).

@@ -340,10 +340,10 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
   if (!root.dry_run() && c.hybrid) {
     if (!c.channel.enabled) root.fail("hybrid", "a hybrid run needs geometry.channel");
     if (c.interface.depth >= c.channel.depth - 2.0 * c.spacing)
-      root.fail("hybrid", fmt::format("interface.depth ({} m) must lie at least two spacings "
-                                      "above the bottom (geometry.channel.depth = {} m)",
-                                      format_number(c.interface.depth),
-                                      format_number(c.channel.depth)));
+      root.fail("hybrid",
+                fmt::format("interface.depth ({} m) must lie at least two spacings "
+                            "above the bottom (geometry.channel.depth = {} m)",
+                            format_number(c.interface.depth), format_number(c.channel.depth)));
   }
   if (!root.dry_run() && c.hybrid && c.interface.coupling == "implicit" &&
       c.pressure.solver.starts_with("cg_"))
@@ -351,30 +351,33 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                                       "implicit MPS/BEM coupling (interface.coupling = implicit) "
                                       "does not give; use auto or bicgstab_{}",
                                       c.pressure.solver, c.pressure.solver.substr(3)));
-  if (!root.dry_run() && c.hybrid && c.interface.mean_flow_filter == "periodic" &&
-      !c.wavemaker.enabled)
-    root.fail("interface", "interface.mean_flow_filter periodic averages over the wave maker's "
-                           "period, and this case has no wave maker; use exponential");
   if (!root.dry_run() && c.pressure.solver.ends_with("_amg") && !pressure::amg_available())
     root.fail("pressure", fmt::format("pressure.solver {} needs hypre, which this hywave was "
                                       "built without: install libhypre-dev (make deps does) and "
-                                      "rebuild", c.pressure.solver));
+                                      "rebuild",
+                                      c.pressure.solver));
   if (!root.dry_run() && c.channel.enabled) {
     const double bottom = c.hybrid ? c.interface.depth : c.channel.depth;
     if (c.channel.standing_amplitude > 0.5 * bottom)
-      root.fail("geometry", fmt::format("geometry.channel.standing_wave.amplitude ({} m) must be "
-                                        "at most half the depth of the particle region ({} m)",
-                                        format_number(c.channel.standing_amplitude),
-                                        format_number(bottom)));
+      root.fail("geometry",
+                fmt::format("geometry.channel.standing_wave.amplitude ({} m) must be "
+                            "at most half the depth of the particle region ({} m)",
+                            format_number(c.channel.standing_amplitude), format_number(bottom)));
   }
   if (auto r = root.map("wavemaker")) read_wavemaker(*r, c.wavemaker);
+  if (!root.dry_run() && c.hybrid && c.interface.mean_flow_filter == "periodic" &&
+      !c.wavemaker.enabled)
+    root.fail("interface",
+              "interface.mean_flow_filter periodic averages over the wave maker's "
+              "period, and this case has no wave maker; use exponential");
   if (!root.dry_run() && c.wavemaker.enabled) {
     if (!c.channel.enabled) root.fail("wavemaker", "a wave maker needs geometry.channel");
     const double deepest = c.wavemaker.draft + c.wavemaker.amplitude;
     const double floor = c.hybrid ? c.interface.depth : c.channel.depth;
     if (deepest >= floor - c.spacing)
       root.fail("wavemaker", fmt::format("the wedge reaches z = -{:.4g} m at its lowest, too close "
-                                         "to z = -{:.4g} m", deepest, floor));
+                                         "to z = -{:.4g} m",
+                                         deepest, floor));
     if (c.wavemaker.width >= c.channel.length / 2)
       root.fail("wavemaker", "the wedge is wider than half the channel");
   }
