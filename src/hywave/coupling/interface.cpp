@@ -183,8 +183,10 @@ HybridInterface::HybridInterface(const Case& c)
   relaxation_time_ = c.interface.relaxation_time;
   damp_ = c.interface.short_wave_damping;
   quadratic_ = c.interface.bernoulli == "quadratic";
+  const bool periodic = c.interface.mean_flow_filter == "periodic" ||
+                        (c.interface.mean_flow_filter == "auto" && c.wavemaker.enabled);
   high_pass_.reset(node_x_.size(), c.interface.mean_flow_time,
-                   c.interface.mean_flow_filter == "periodic" ? c.wavemaker.period : 0.0);
+                   periodic ? c.wavemaker.period : 0.0);
   const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
   re_lap_ = ref.re_lap;
   lap_coef_ = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap);

@@ -39,6 +39,9 @@
 //    that grows without bound. The rate has its running mean removed and the BEM sees the
 //    integrated potential less its running mean: a second-order high-pass (s tau/(1 + s tau))^2,
 //    which returns a steady bias to zero flow and passes waves with a phase lead 2/(omega tau).
+//    With a wave maker the running means are taken over its last period instead
+//    (interface.mean_flow_filter = periodic, the default there): waves at its period and
+//    harmonics then pass untouched, and a bias is gone within a period.
 // The BEM's upper boundary is the row itself, z = -(d + l0/2); the polyline z = -d is where the
 // fluid sees its boundary.
 //

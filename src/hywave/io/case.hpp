@@ -125,8 +125,9 @@ struct InterfaceSpec {
   std::string bernoulli = "quadratic";
   /// Time constant of the high-pass that keeps steady flow out of the interface (0: off) [s].
   double mean_flow_time = 10.0;
-  /// "exponential" (time constant mean_flow_time) or "periodic" (mean over one wave-maker period)
-  std::string mean_flow_filter = "exponential";
+  /// "exponential" (time constant mean_flow_time), "periodic" (mean over one wave-maker period)
+  /// or "auto": periodic when the case has a wave maker, exponential otherwise
+  std::string mean_flow_filter = "auto";
 };
 
 /// Triangular plunger wave maker at the left end, oscillating vertically (seed paper, Fig. 4):

@@ -268,7 +268,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
   in.mean_flow_filter =
-      r.choice("mean_flow_filter", in.mean_flow_filter, {"exponential", "periodic"});
+      r.choice("mean_flow_filter", in.mean_flow_filter, {"auto", "exponential", "periodic"});
   r.finish();
   if (!r.dry_run() && in.smoothing_width % 2 == 0)
     r.fail("smoothing_width", fmt::format("must be odd (got {})", in.smoothing_width));
