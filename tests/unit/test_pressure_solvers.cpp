@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "hywave/bem/mesh.hpp"
@@ -149,17 +150,20 @@ TEST(PressureSolvers, AutoTakesAmgFromItsSizeThresholdOn) {
 TEST(PressureSolvers, AReusedAmgHierarchyFollowsRowsByTheirKeys) {
   if (!pressure::amg_available()) GTEST_SKIP() << "built without hypre";
   // Solve 1 sets up the hierarchy on the m x m grid with key = grid index. Solve 2 gets the same
-  // grid with rows in reverse order, the rows of the top two grid lines removed (now
-  // Dirichlet, as particles that became free surface: 2.5 % of the rows) and
-  // slightly different weights: reusing the hierarchy through the keys must still converge in
-  // about as many iterations as a fresh set-up; a wrong row map would not.
+  // grid with its rows shuffled (a neighbour-list rebuild reorders particles; a reversal would
+  // not do, it maps the grid onto itself), the last 12 rows removed (now Dirichlet, as particles
+  // that became free surface; few enough, <= 16, for the hierarchy to be reused rather than
+  // set up afresh) and slightly different weights: reusing the hierarchy through the keys must
+  // converge in about as many iterations as a fresh set-up; a map that ignored the keys would
+  // not.
   const int m = 80;
   const pressure::CsrMatrix a1 = grid_laplacian(m);
   std::vector<std::int64_t> keys1(a1.rows);
   for (std::size_t i = 0; i < a1.rows; ++i) keys1[i] = std::int64_t(i);
   std::vector<std::int64_t> keys2;
-  for (std::int64_t k = std::int64_t(a1.rows) - 1; k >= 0; --k)
-    if (k < std::int64_t(m) * (m - 2)) keys2.push_back(k);
+  for (std::int64_t k = 0; k < std::int64_t(m) * m - 12; ++k) keys2.push_back(k);
+  std::mt19937 rng(12345);
+  std::shuffle(keys2.begin(), keys2.end(), rng);
   std::vector<std::int32_t> row_of(a1.rows, -1);
   for (std::size_t r = 0; r < keys2.size(); ++r) row_of[keys2[r]] = std::int32_t(r);
   pressure::CsrMatrix a2;

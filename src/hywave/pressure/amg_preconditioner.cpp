@@ -97,10 +97,8 @@ class HypreAmg final : public Preconditioner {
     }
     // Reused hierarchy: gather the matched rows, one V-cycle, scatter; Jacobi on the others.
     const std::size_t n = old_of_new_.size();
-    r_old_.assign(n_, 0.0);
     for (std::size_t i = 0; i < n; ++i)
       if (old_of_new_[i] >= 0) r_old_[old_of_new_[i]] = r[i];
-    z_old_.resize(n_);
     v_cycle(r_old_.data(), z_old_.data());
     for (std::size_t i = 0; i < n; ++i)
       z[i] = old_of_new_[i] >= 0 ? z_old_[old_of_new_[i]] : inv_diag_[i] * r[i];
@@ -113,8 +111,7 @@ class HypreAmg final : public Preconditioner {
     if (keys.empty() || old_row_of_key_.empty()) return false;
     const std::size_t n = keys.size();
     old_of_new_.resize(n);
-    inv_diag_.resize(n);
-    op.diagonal(inv_diag_);
+    jacobi_inverse(op, inv_diag_);
     std::size_t matched = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t k = keys[i];
@@ -122,9 +119,10 @@ class HypreAmg final : public Preconditioner {
           k >= 0 && k < std::int64_t(old_row_of_key_.size()) ? old_row_of_key_[k] : -1;
       old_of_new_[i] = o;
       matched += o >= 0;
-      inv_diag_[i] = inv_diag_[i] > 0.0 ? 1.0 / inv_diag_[i] : 1.0;
     }
     mapped_ = true;
+    r_old_.assign(n_, 0.0);  // rows of the hierarchy without a match stay 0 in every apply
+    z_old_.resize(n_);
     // Every row that joined or left since the set-up is a rank-one change the old hierarchy does
     // not know (a particle that became free surface turns an unknown into a Dirichlet value), and
     // CG pays up to an iteration for each: at 640k rows, 400 changed rows took a solve from 12 to
@@ -190,9 +188,8 @@ class HypreAmg final : public Preconditioner {
 
   /// z = one V-cycle applied to r (both of the hierarchy's size n_).
   void v_cycle(const double* r, double* z) {
-    zero_.assign(n_, 0.0);
     HYPRE_IJVectorSetValues(ij_b_, n_, rows_.data(), r);
-    HYPRE_IJVectorSetValues(ij_x_, n_, rows_.data(), zero_.data());
+    HYPRE_ParVectorSetConstantValues(par_x_, 0.0);  // the cycle starts from zero
     HYPRE_BoomerAMGSolve(amg_, par_a_, par_b_, par_x_);
     HYPRE_ClearAllErrors();  // "not converged" after the single cycle is expected
     HYPRE_IJVectorGetValues(ij_x_, n_, rows_.data(), z);
@@ -227,7 +224,6 @@ class HypreAmg final : public Preconditioner {
   HYPRE_Solver amg_ = nullptr;
   std::vector<HYPRE_Int> ncols_, offd_;
   std::vector<HYPRE_BigInt> rows_, cols_;
-  std::vector<double> zero_;
 };
 
 }  // namespace

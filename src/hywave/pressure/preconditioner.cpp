@@ -7,13 +7,7 @@ namespace {
 class Jacobi final : public Preconditioner {
  public:
   std::string name() const override { return "jacobi"; }
-  void setup(const LinearOperator& a) override {
-    const std::size_t n = a.rows();
-    inv_diag_.resize(n);
-    a.diagonal(inv_diag_);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) inv_diag_[i] = inv_diag_[i] > 0 ? 1.0 / inv_diag_[i] : 1.0;
-  }
+  void setup(const LinearOperator& a) override { jacobi_inverse(a, inv_diag_); }
   void apply(std::span<const double> r, std::span<double> z) override {
     const std::size_t n = inv_diag_.size();
 #pragma omp parallel for schedule(static)
@@ -24,6 +18,14 @@ class Jacobi final : public Preconditioner {
   std::vector<double> inv_diag_;
 };
 }  // namespace
+
+void jacobi_inverse(const LinearOperator& a, std::vector<double>& inv_diag) {
+  const std::size_t n = a.rows();
+  inv_diag.resize(n);
+  a.diagonal(inv_diag);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) inv_diag[i] = inv_diag[i] > 0 ? 1.0 / inv_diag[i] : 1.0;
+}
 
 std::unique_ptr<Preconditioner> make_jacobi_preconditioner() { return std::make_unique<Jacobi>(); }
 

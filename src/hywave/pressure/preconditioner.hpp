@@ -23,7 +23,11 @@ class Preconditioner {
   virtual std::string name() const = 0;
 };
 
-/// M = diag(A); rows whose diagonal is not positive get 1.
+/// inv_diag = 1 / diag(A), 1 where the diagonal is not positive: the Jacobi preconditioner's M^-1,
+/// which the AMG one also uses on rows its hierarchy does not know.
+void jacobi_inverse(const LinearOperator& a, std::vector<double>& inv_diag);
+
+/// M = diag(A) (jacobi_inverse).
 std::unique_ptr<Preconditioner> make_jacobi_preconditioner();
 
 /// True when hywave was built with hypre (CMake found libhypre-dev and MPI).

@@ -12,6 +12,13 @@ namespace hywave::pressure {
 
 namespace {
 
+/// CG (cg) or BiCGSTAB, preconditioned by AMG (amg) or Jacobi.
+std::unique_ptr<PressureSolver> make_krylov(bool cg, bool amg, const SolverOptions& o) {
+  auto m = amg ? make_amg_preconditioner(o.amg_reuse) : make_jacobi_preconditioner();
+  return cg ? make_cg(o.tolerance, o.max_iterations, std::move(m))
+            : make_bicgstab(o.tolerance, o.max_iterations, std::move(m));
+}
+
 class AutoSolver final : public PressureSolver {
  public:
   explicit AutoSolver(const SolverOptions& o) : o_(o) {}
@@ -21,11 +28,7 @@ class AutoSolver final : public PressureSolver {
     const bool amg = amg_available() && a.sparse_part() != nullptr &&
                      static_cast<long>(a.rows()) >= o_.amg_min_rows;
     const int k = (a.symmetric() ? 0 : 1) + (amg ? 2 : 0);
-    if (!solvers_[k]) {  // made on first use: the AMG ones start MPI and hypre
-      auto m = amg ? make_amg_preconditioner(o_.amg_reuse) : make_jacobi_preconditioner();
-      solvers_[k] = a.symmetric() ? make_cg(o_.tolerance, o_.max_iterations, std::move(m))
-                                  : make_bicgstab(o_.tolerance, o_.max_iterations, std::move(m));
-    }
+    if (!solvers_[k]) solvers_[k] = make_krylov(a.symmetric(), amg, o_);  // AMG starts MPI
     return solvers_[k]->solve(a, b, x);
   }
 
@@ -39,20 +42,10 @@ const std::map<std::string, Factory>& registry() {
   using O = const SolverOptions&;
   static const std::map<std::string, Factory> r = {
       {"auto", [](O o) { return std::make_unique<AutoSolver>(o); }},
-      {"cg_jacobi",
-       [](O o) { return make_cg(o.tolerance, o.max_iterations, make_jacobi_preconditioner()); }},
-      {"bicgstab_jacobi",
-       [](O o) {
-         return make_bicgstab(o.tolerance, o.max_iterations, make_jacobi_preconditioner());
-       }},
-      {"cg_amg",
-       [](O o) {
-         return make_cg(o.tolerance, o.max_iterations, make_amg_preconditioner(o.amg_reuse));
-       }},
-      {"bicgstab_amg",
-       [](O o) {
-         return make_bicgstab(o.tolerance, o.max_iterations, make_amg_preconditioner(o.amg_reuse));
-       }},
+      {"cg_jacobi", [](O o) { return make_krylov(true, false, o); }},
+      {"bicgstab_jacobi", [](O o) { return make_krylov(false, false, o); }},
+      {"cg_amg", [](O o) { return make_krylov(true, true, o); }},
+      {"bicgstab_amg", [](O o) { return make_krylov(false, true, o); }},
   };
   return r;
 }

@@ -42,7 +42,7 @@ struct SolverOptions {
   double tolerance = 1e-8;  ///< relative residual at which a solve stops
   int max_iterations = 2000;
   long amg_min_rows = 4000;  ///< "auto" preconditions with AMG from this many rows on
-  int amg_reuse = 1;          ///< solves one AMG hierarchy serves at most
+  int amg_reuse = 1;         ///< solves one AMG hierarchy serves at most
 };
 
 /// Throws std::invalid_argument for an unknown name, std::runtime_error for an AMG solver in a

@@ -139,13 +139,12 @@ double MpsSimulation::gravity_at(double t) const {
 
 void MpsSimulation::settle(double duration, double damping_time) {
   settling_ = true;
-  const double tau = damping_time > 0.0 ? damping_time : 0.0;
   for (double t = 0.0; t < duration;) {
     const double dt = next_dt();
     advance(dt);
     t += dt;
     // Kinetic damping: the fluid keeps a share exp(-dt/tau) of its velocity (none for tau 0).
-    const double keep = tau > 0.0 ? std::exp(-dt / tau) : 0.0;
+    const double keep = damping_time > 0.0 ? std::exp(-dt / damping_time) : 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (particles_.kind[i] == Kind::Fluid) particles_.velocity[i] *= keep;
   }

@@ -82,8 +82,8 @@ class MpsSimulation {
   LimitParameters domain_;
 
   double time_ = 0.0;
-  double gravity_ = 0.0;
-  bool settling_ = false;  ///< gravity of the step being taken (time.gravity_ramp) [m/s^2]
+  double gravity_ = 0.0;   ///< gravity of the step being taken (time.gravity_ramp) [m/s^2]
+  bool settling_ = false;  ///< inside settle(): solids and interface held, clock stopped
   long steps_ = 0;
   double last_dt_ = 0.0;
   double cutoff_ = 0.0;  // neighbour-list radius: largest influence radius plus a skin [m]
