@@ -476,7 +476,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 89u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 130u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
@@ -489,7 +489,13 @@ TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
       "                     standing_wave: {amplitude: 0.01, mode: 2}}}\n"
       "hybrid: true\n"
       "wavemaker: {period: 1.0, amplitude: 0.02}\n"
-      "gauges: {from: 0.5, to: 1.5}\n";
+      "gauges: {from: 0.5, to: 1.5}\n"
+      "bodies:\n"
+      "  - {name: hull, rectangle: {x: [0.9, 1.1], z: [-0.05, 0.05]}, density: 500,\n"
+      "     motion: {roll: forced}, forced: {roll: {amplitude: 0.1, period: 1}},\n"
+      "     initial: {offset: [0, 0.01]},\n"
+      "     moorings: [{attachment: [0.9, 0], anchor: [0.5, 0], stiffness: 1}]}\n"
+      "  - {rectangle: {x: [1.4, 1.6], z: [-0.05, 0.05]}, mass: 10}\n";
   const std::string yaml = resolved_case_yaml(load(kValid)) +
                            resolved_case_yaml(load_case_from_string(channel, "channel.yaml"));
   for (const std::string& key : known_case_keys()) {

@@ -46,6 +46,16 @@ void bounding_box(std::span<const Vec2> pts, Vec2& lo, Vec2& hi) {
 
 }  // namespace
 
+std::vector<Vec2> placed_hull(const BodySpec& b) {
+  std::vector<Vec2> h = b.hull;
+  const double cs = std::cos(b.initial_angle), sn = std::sin(b.initial_angle);
+  for (Vec2& p : h) {
+    const Vec2 d = p - b.center_of_gravity;
+    p = b.center_of_gravity + b.initial_offset + Vec2{cs * d.x - sn * d.z, sn * d.x + cs * d.z};
+  }
+  return h;
+}
+
 std::vector<FluidBlock> fluid_blocks(const Case& c) {
   if (!c.channel.enabled) return c.fluid_blocks;
   const double lx = c.channel.length;
@@ -102,6 +112,15 @@ std::vector<SolidOutline> solid_outlines(const Case& c) {
     w.solid_side = "right";  // clockwise triangle: the wedge's inside is on the right
     w.points = {{0.0, m.top}, {m.width, m.top}, {0.0, -m.draft}};
     out.push_back({w, kWaveMakerGroup});
+  }
+  for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+    WallSpec w;
+    w.closed = true;
+    w.points = placed_hull(c.bodies[b]);
+    w.solid_side = signed_area(w.points) > 0 ? "left" : "right";  // the hull's inside
+    w.layers = c.bodies[b].layers;
+    w.line = c.bodies[b].line;
+    out.push_back({w, kBodyGroupBase + static_cast<std::int32_t>(b)});
   }
   return out;
 }

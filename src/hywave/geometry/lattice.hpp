@@ -19,13 +19,18 @@ namespace hywave::geometry {
 constexpr std::int32_t kFixed = -1;
 constexpr std::int32_t kInterfaceGroup = 0;  ///< the MPS/BEM interface row and its dummies
 constexpr std::int32_t kWaveMakerGroup = 1;  ///< the wave maker's wedge
+constexpr std::int32_t kBodyGroupBase = 2;   ///< body b of the case is group kBodyGroupBase + b
+
+/// The hull of a body at t = 0: its rest hull rotated by initial_angle about the centre of
+/// gravity and moved by initial_offset [m].
+std::vector<Vec2> placed_hull(const BodySpec& b);
 
 /// Layers needed behind a wall so that wall particles and the fluid next to them see a full
 /// neighbourhood for both influence radii (given in units of l0).
 int default_wall_layers(double re_number_density, double re_laplacian);
 
 /// The walls a case describes: its geometry.walls, plus for a channel the end walls and bottom
-/// (or, in a hybrid run, the interface row at z = -d), plus the wave maker's wedge; each with the
+/// (or, in a hybrid run, the interface row at z = -d), plus the wave maker's wedge and the bodies; each with the
 /// group its particles belong to.
 struct SolidOutline {
   WallSpec wall;

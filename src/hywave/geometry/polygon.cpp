@@ -91,4 +91,26 @@ PolylineDistance distance_to_polyline(std::span<const Vec2> pts, bool closed, Ve
   return best;
 }
 
+AreaProperties area_properties(std::span<const Vec2> poly) {
+  double a2 = 0.0, cx = 0.0, cz = 0.0, ixx = 0.0, izz = 0.0;  // sums of the edge terms
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = poly[i], q = poly[(i + 1) % n];
+    const double c = p.x * q.z - q.x * p.z;
+    a2 += c;
+    cx += (p.x + q.x) * c;
+    cz += (p.z + q.z) * c;
+    izz += (p.x * p.x + p.x * q.x + q.x * q.x) * c;  // 12 int x^2 dA
+    ixx += (p.z * p.z + p.z * q.z + q.z * q.z) * c;  // 12 int z^2 dA
+  }
+  AreaProperties r;
+  if (a2 == 0.0) return r;
+  const double area = 0.5 * a2;  // signed
+  r.centroid = {cx / (3.0 * a2), cz / (3.0 * a2)};
+  const double j_origin = (ixx + izz) / 12.0;  // signed like the area
+  r.area = std::abs(area);
+  r.polar_moment = std::abs(j_origin - area * norm2(r.centroid));
+  return r;
+}
+
 }  // namespace hywave::geometry

@@ -10,6 +10,15 @@ namespace hywave::geometry {
 /// Signed area, positive when the vertices run counter-clockwise [m^2].
 double signed_area(std::span<const Vec2> poly);
 
+/// Area, centroid and polar second moment of area about the centroid of a simple polygon of
+/// either orientation (shoelace formulas, Green's theorem on each edge).
+struct AreaProperties {
+  double area = 0.0;          ///< [m^2], positive
+  Vec2 centroid{0.0, 0.0};    ///< [m]
+  double polar_moment = 0.0;  ///< int |r - centroid|^2 dA [m^4]
+};
+AreaProperties area_properties(std::span<const Vec2> poly);
+
 /// Even-odd rule; points exactly on an edge may fall either way.
 bool contains(std::span<const Vec2> poly, Vec2 p);
 

@@ -143,6 +143,50 @@ struct WaveMakerSpec {
   double top = 0.1;           ///< z of the wedge's top face at rest [m]
 };
 
+/// How one degree of freedom of a rigid body moves: "free" (integrated from the loads), "fixed"
+/// (held at its initial value) or "forced": q(t) = q0 + amplitude r(t) sin(2 pi t / period +
+/// phase), r the cosine ramp of the plunger over ramp_periods.
+struct DofMotion {
+  std::string mode = "free";
+  double amplitude = 0.0;     ///< forced: [m] (sway, heave) or [rad] (roll)
+  double period = 1.0;        ///< forced [s]
+  double phase = 0.0;         ///< forced [rad]
+  double ramp_periods = 1.0;  ///< forced: length of the cosine ramp [periods]
+};
+
+/// A linear horizontal mooring spring between a point on the body and a fixed anchor, as the
+/// seed paper's carriage and slider: horizontal force on the body
+///   f = pretension s - stiffness (x_a - x_a,rest) - damping u_a,
+/// s = sign(anchor.x - x_a,rest) (the pretension pulls towards the anchor), x_a and u_a the
+/// attachment point's x and horizontal velocity; per unit width.
+struct MooringSpec {
+  Vec2 attachment{0.0, 0.0};  ///< point on the body in its rest position (before initial_offset) [m]
+  Vec2 anchor{0.0, 0.0};      ///< fixed end [m]
+  double stiffness = 0.0;     ///< [N/m per m of width]
+  double pretension = 0.0;    ///< force at the rest position [N/m]
+  double damping = 0.0;       ///< linear damper [N s/m per m]
+};
+
+/// A rigid floating (or fixed, or forced) body: a closed hull polygon made of wall particles and
+/// their dummy layers that move rigidly (bodies/rigid_body.hpp).
+struct BodySpec {
+  std::string name;
+  std::vector<Vec2> hull;       ///< closed polygon in the rest position [m]
+  double density = 0.0;         ///< uniform body: mass, centre of gravity, inertia from it [kg/m^3]
+  double mass = 0.0;            ///< per unit width [kg/m] (given, or density x area)
+  Vec2 center_of_gravity{0.0, 0.0};  ///< in the rest position [m] (given, or the centroid)
+  double inertia = 0.0;         ///< about the centre of gravity, per unit width [kg m^2/m]
+  DofMotion sway, heave, roll;  ///< x, z, and the rotation (counterclockwise, x right, z up)
+  Vec2 initial_offset{0.0, 0.0};  ///< displacement of the body at t = 0 from the rest position [m]
+  double initial_angle = 0.0;     ///< rotation about the centre of gravity at t = 0 [rad]
+  std::vector<MooringSpec> moorings;
+  int layers = 0;               ///< particle layers inside the hull; 0: enough for re
+  /// Steps between recomputations of the discrete added mass that stabilises the coupling
+  /// (bodies/rigid_body.hpp) [-]
+  int added_mass_interval = 50;
+  int line = 0;                 ///< line in the case file, for messages
+};
+
 /// A row of elevation probes every `step` from `from` to `to`, named eta_<x in mm>.
 struct GaugeArraySpec {
   bool enabled = false;
@@ -172,6 +216,7 @@ struct Case {
   bool hybrid = false;  ///< MPS above z = -interface.depth, BEM below (needs a channel)
   InterfaceSpec interface;
   WaveMakerSpec wavemaker;
+  std::vector<BodySpec> bodies;
   std::vector<ProbeSpec> probes;
   GaugeArraySpec gauges;
   LimitParameters limits;

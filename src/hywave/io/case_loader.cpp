@@ -15,6 +15,8 @@
 #include <sstream>
 
 #include "hywave/errors.hpp"
+#include "hywave/geometry/lattice.hpp"
+#include "hywave/geometry/polygon.hpp"
 #include "hywave/io/schema_reader.hpp"
 #include "hywave/pressure/solver.hpp"
 
@@ -289,6 +291,98 @@ void read_wavemaker(MapReader& r, WaveMakerSpec& w) {
   r.finish();
 }
 
+const std::vector<std::string> kDofModes{"free", "fixed", "forced"};
+const char* const kDofNames[3] = {"sway", "heave", "roll"};
+
+MooringSpec read_mooring(MapReader& r) {
+  MooringSpec m;
+  m.attachment = r.pair("attachment", m.attachment);
+  m.anchor = r.pair("anchor", m.anchor);
+  m.stiffness = r.required_number("stiffness", at_least(0.0));
+  m.pretension = r.number("pretension", m.pretension, at_least(0.0));
+  m.damping = r.number("damping", m.damping, at_least(0.0));
+  r.finish();
+  if (!r.dry_run() && m.pretension > 0.0 && m.anchor.x == m.attachment.x)
+    r.fail("pretension", "a horizontal line with pretension needs its anchor beside the "
+                         "attachment point (anchor x differs from attachment x)");
+  return m;
+}
+
+BodySpec read_body(MapReader& r, int index) {
+  BodySpec b;
+  b.name = r.string("name", fmt::format("body{}", index));
+  std::optional<MapReader> rect = r.map("rectangle");
+  Vec2 x, z;
+  if (rect) {
+    x = read_interval(*rect, "x");
+    z = read_interval(*rect, "z");
+    rect->finish();
+  }
+  std::optional<std::vector<Vec2>> hull = r.optional_points("hull", 3);
+  const std::optional<double> density = r.optional_number("density", greater_than(0.0));
+  const std::optional<double> mass = r.optional_number("mass", greater_than(0.0));
+  const bool has_cog = r.has("center_of_gravity");
+  const Vec2 cog = r.pair("center_of_gravity", {});
+  const std::optional<double> inertia = r.optional_number("inertia", greater_than(0.0));
+  DofMotion* dofs[3] = {&b.sway, &b.heave, &b.roll};
+  if (auto m = r.map("motion")) {
+    for (int k = 0; k < 3; ++k) dofs[k]->mode = m->choice(kDofNames[k], "free", kDofModes);
+    m->finish();
+  }
+  bool forced_given[3] = {false, false, false};
+  if (auto f = r.map("forced")) {
+    for (int k = 0; k < 3; ++k) {
+      if (auto d = f->map(kDofNames[k])) {
+        forced_given[k] = !r.dry_run();
+        DofMotion& q = *dofs[k];
+        q.amplitude = d->required_number("amplitude", {});
+        q.period = d->required_number("period", greater_than(0.0));
+        q.phase = d->number("phase", q.phase, {});
+        q.ramp_periods = d->number("ramp_periods", q.ramp_periods, at_least(0.0));
+        d->finish();
+      }
+    }
+    f->finish();
+  }
+  if (auto init = r.map("initial")) {
+    b.initial_offset = init->pair("offset", b.initial_offset);
+    b.initial_angle = init->number("angle", b.initial_angle, between(-3.2, true, 3.2, true));
+    init->finish();
+  }
+  r.list("moorings", false, [&](MapReader& m, int) { b.moorings.push_back(read_mooring(m)); });
+  b.layers = r.integer("layers", b.layers, 0);
+  b.added_mass_interval = r.integer("added_mass_interval", b.added_mass_interval, 1);
+  r.finish();
+  if (r.dry_run()) return b;
+  b.line = r.line();
+  if (rect && hull) r.fail("hull", "give either 'rectangle' or 'hull', not both");
+  if (!rect && !hull) r.fail("", "required key missing: give 'rectangle' or 'hull'");
+  b.hull = rect ? std::vector<Vec2>{{x.x, z.x}, {x.z, z.x}, {x.z, z.z}, {x.x, z.z}} : *hull;
+  if (hull) {
+    const std::string problem = polygon_problem(b.hull);
+    if (!problem.empty()) r.fail("hull", problem);
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (dofs[k]->mode == "forced" && !forced_given[k])
+      r.fail("forced", fmt::format("motion.{} is forced: give forced.{} (amplitude, period)",
+                                   kDofNames[k], kDofNames[k]));
+    if (dofs[k]->mode != "forced" && forced_given[k])
+      r.fail("forced", fmt::format("forced.{} is given but motion.{} is {}", kDofNames[k],
+                                   kDofNames[k], dofs[k]->mode));
+  }
+  // Mass properties: given, or those of a uniform body of the given density.
+  const geometry::AreaProperties ap = geometry::area_properties(b.hull);
+  if (density && mass) r.fail("mass", "give either 'density' or 'mass', not both");
+  if (!density && !mass) r.fail("", "required key missing: give 'density' or 'mass'");
+  b.density = density.value_or(0.0);
+  b.mass = mass ? *mass : *density * ap.area;
+  b.center_of_gravity = has_cog ? cog : ap.centroid;
+  // A uniform body's inertia about its centroid, moved to the centre of gravity (parallel axes).
+  b.inertia = inertia ? *inertia
+                      : b.mass * (ap.polar_moment / ap.area + norm2(b.center_of_gravity - ap.centroid));
+  return b;
+}
+
 void read_gauges(MapReader& r, GaugeArraySpec& g) {
   g.enabled = true;
   g.from = r.required_number("from", {});
@@ -311,6 +405,50 @@ void read_limits(MapReader& r, LimitParameters& l) {
     if (!r.dry_run()) l.x_min = x.x, l.x_max = x.z, l.z_min = z.x, l.z_max = z.z;
   }
   r.finish();
+}
+
+/// A body must lie in the particle region, clear of the other solids.
+void check_body(MapReader& r, const Case& c, std::size_t index) {
+  const BodySpec& b = c.bodies[index];
+  const auto placed = geometry::placed_hull;
+  auto box = [](const std::vector<Vec2>& h, Vec2& lo, Vec2& hi) {
+    lo = hi = h[0];
+    for (Vec2 p : h) {
+      lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)};
+    }
+  };
+  Vec2 lo, hi;
+  box(placed(b), lo, hi);
+  const double gap = 2.0 * c.spacing;
+  if (c.channel.enabled) {
+    const double floor = c.hybrid ? -c.interface.depth : -c.channel.depth;
+    if (lo.x < gap || hi.x > c.channel.length - gap)
+      r.fail("hull", fmt::format("the body spans x = [{:.4g}, {:.4g}] m; it must stay two spacings "
+                                 "inside the channel's end walls (x = 0 and {:.4g} m)",
+                                 lo.x, hi.x, c.channel.length));
+    if (lo.z < floor + gap)
+      r.fail("hull", fmt::format("the body reaches down to z = {:.4g} m, within two spacings of "
+                                 "the {} at z = {:.4g} m",
+                                 lo.z, c.hybrid ? "MPS/BEM interface" : "bottom", floor));
+    if (c.wavemaker.enabled && lo.x < c.wavemaker.width + gap)
+      r.fail("hull", fmt::format("the body (from x = {:.4g} m) overlaps the wave maker's reach "
+                                 "(to x = {:.4g} m)",
+                                 lo.x, c.wavemaker.width + gap));
+  }
+  for (std::size_t j = 0; j < index; ++j) {
+    if (c.bodies[j].name == b.name)
+      r.fail("name", fmt::format("duplicate body name '{}' (also bodies[{}])", b.name, j));
+    Vec2 lo2, hi2;
+    box(placed(c.bodies[j]), lo2, hi2);
+    if (lo.x < hi2.x + gap && lo2.x < hi.x + gap && lo.z < hi2.z + gap && lo2.z < hi.z + gap)
+      r.fail("hull", fmt::format("body '{}' overlaps body '{}' (bounding boxes closer than two "
+                                 "spacings)",
+                                 b.name, c.bodies[j].name));
+  }
+  if (std::min(hi.x - lo.x, hi.z - lo.z) < 3.0 * c.spacing)
+    r.fail("hull", fmt::format("the body is thinner than three particle spacings ({:.4g} m)",
+                               3.0 * c.spacing));
 }
 
 /// Reads the whole case from `root`; in a dry run only declares the keys.
@@ -381,6 +519,10 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
     if (c.wavemaker.width >= c.channel.length / 2)
       root.fail("wavemaker", "the wedge is wider than half the channel");
   }
+  root.list("bodies", false, [&](MapReader& r, int index) {
+    c.bodies.push_back(read_body(r, index));
+    if (!r.dry_run()) check_body(r, c, c.bodies.size() - 1);
+  });
   if (auto r = root.map("gauges")) read_gauges(*r, c.gauges);
   root.list("probes", false, [&](MapReader& r, int) {
     ProbeSpec p = read_probe(r);
@@ -670,6 +812,61 @@ std::string resolved_case_yaml(const Case& c) {
     emit_number(out, "width", c.wavemaker.width);
     emit_number(out, "top", c.wavemaker.top);
     out << YAML::EndMap;
+  }
+  if (!c.bodies.empty()) {
+    out << YAML::Key << "bodies" << YAML::Value << YAML::BeginSeq;
+    for (const BodySpec& b : c.bodies) {
+      out << YAML::BeginMap;
+      emit_text(out, "name", b.name);
+      out << YAML::Key << "hull" << YAML::Value;
+      emit_points(out, b.hull);
+      if (b.density > 0.0) emit_number(out, "density", b.density);
+      else emit_number(out, "mass", b.mass);
+      out << YAML::Key << "center_of_gravity" << YAML::Value;
+      emit_pair(out, b.center_of_gravity.x, b.center_of_gravity.z);
+      emit_number(out, "inertia", b.inertia);
+      const DofMotion* dofs[3] = {&b.sway, &b.heave, &b.roll};
+      out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
+      for (int k = 0; k < 3; ++k) emit_name(out, kDofNames[k], dofs[k]->mode);
+      out << YAML::EndMap;
+      bool any_forced = false;
+      for (const DofMotion* d : dofs) any_forced |= d->mode == "forced";
+      if (any_forced) {
+        out << YAML::Key << "forced" << YAML::Value << YAML::BeginMap;
+        for (int k = 0; k < 3; ++k) {
+          if (dofs[k]->mode != "forced") continue;
+          out << YAML::Key << kDofNames[k] << YAML::Value << YAML::BeginMap;
+          emit_number(out, "amplitude", dofs[k]->amplitude);
+          emit_number(out, "period", dofs[k]->period);
+          emit_number(out, "phase", dofs[k]->phase);
+          emit_number(out, "ramp_periods", dofs[k]->ramp_periods);
+          out << YAML::EndMap;
+        }
+        out << YAML::EndMap;
+      }
+      out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "offset" << YAML::Value;
+      emit_pair(out, b.initial_offset.x, b.initial_offset.z);
+      emit_number(out, "angle", b.initial_angle);
+      out << YAML::EndMap;
+      out << YAML::Key << "moorings" << YAML::Value << YAML::BeginSeq;
+      for (const MooringSpec& m : b.moorings) {
+        out << YAML::BeginMap;
+        out << YAML::Key << "attachment" << YAML::Value;
+        emit_pair(out, m.attachment.x, m.attachment.z);
+        out << YAML::Key << "anchor" << YAML::Value;
+        emit_pair(out, m.anchor.x, m.anchor.z);
+        emit_number(out, "stiffness", m.stiffness);
+        emit_number(out, "pretension", m.pretension);
+        emit_number(out, "damping", m.damping);
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+      out << YAML::Key << "layers" << YAML::Value << b.layers;
+      out << YAML::Key << "added_mass_interval" << YAML::Value << b.added_mass_interval;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
   }
   if (c.gauges.enabled) {
     out << YAML::Key << "gauges" << YAML::Value << YAML::BeginMap;

@@ -98,6 +98,34 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   }
 }
 
+void solid_response_rhs(const ParticleSet& s, const NeighborList& nl,
+                        const mps::ReferenceValues& ref, const PressureParameters& p,
+                        double density, double dt, std::span<const Vec2> acceleration,
+                        const PpeSystem& sys, std::vector<double>& b) {
+  const std::size_t rows = sys.particle_of.size();
+  b.assign(rows, 0.0);
+  const double c = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap) / density;
+  const bool mixed = p.source == "mixed";
+  const double div_weight = mixed ? -(1.0 - p.relaxation) / dt * (mps::kDim / ref.n0) : 0.0;
+  const double re2 = ref.re_lap * ref.re_lap, re_n2 = ref.re_n * ref.re_n;
+  const auto& pos = s.position;
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t i = sys.particle_of[r];
+    const Vec2 ui = acceleration[i] * dt;  // the velocity change the acceleration makes
+    double inertia = 0.0, div = 0.0;
+    for (std::uint32_t j : nl.of(i)) {
+      const Vec2 d = pos[j] - pos[i];
+      const double r2 = norm2(d);
+      if (mixed && r2 < re_n2)
+        div += dot(acceleration[j] * dt - ui, d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
+      if (r2 < re2 && s.kind[j] == Kind::Dummy)
+        inertia += mps::weight(std::sqrt(r2), ref.re_lap) * dot(acceleration[j], d);
+    }
+    b[r] = -c * density * inertia + div_weight * div;
+  }
+}
+
 void scatter_pressure(const PpeSystem& sys, const PressureParameters& p, ParticleSet& s) {
   const std::size_t n = s.size();
   const bool clamp = p.negative == "clamp";

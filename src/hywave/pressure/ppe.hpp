@@ -23,6 +23,7 @@
 // symmetric positive definite (w_ij = w_ji), so conjugate gradients apply.
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "hywave/io/case.hpp"
@@ -50,6 +51,17 @@ struct PpeSystem {
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
                   const PressureParameters& p, double density, double gravity, double dt,
                   PpeSystem& sys);
+
+/// Right-hand side, for the rows of `sys` (as assembled), of the pressure that answers an
+/// acceleration of the solid particles alone: solid particle j accelerating with acceleration[j]
+/// (zero for the others) and hence moving dt * acceleration[j] faster, the fluid at rest, n* = n0,
+/// no gravity. With the matrix of `sys` this gives the fluid's instantaneous (added-mass)
+/// reaction to a solid's acceleration (bodies/rigid_body.hpp); the terms are those of
+/// assemble_ppe that depend on the solids' motion.
+void solid_response_rhs(const ParticleSet& s, const NeighborList& nl,
+                        const mps::ReferenceValues& ref, const PressureParameters& p,
+                        double density, double dt, std::span<const Vec2> acceleration,
+                        const PpeSystem& sys, std::vector<double>& b);
 
 /// Write the solution back: unknowns from x, surface particles 0, dummies 0; negative pressure
 /// clamped to zero when p.negative == "clamp".

@@ -38,6 +38,11 @@ MpsSimulation::MpsSimulation(const Case& c)
   n_fluid_initial_ = particles_.count(Kind::Fluid);
   if (c.hybrid) interface_ = std::make_unique<coupling::HybridInterface>(c);
   if (c.wavemaker.enabled) plunger_ = std::make_unique<wavemakers::PlungerMotion>(c.wavemaker);
+  for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+    bodies_.emplace_back(c.bodies[b], geometry::kBodyGroupBase + static_cast<std::int32_t>(b),
+                         c.fluid.density, c.spacing);
+    bodies_.back().attach(particles_);
+  }
   skin_ = 0.5 * c.spacing;
   cutoff_ = std::max(ref_.re_n, ref_.re_lap) + skin_;
   domain_ = c.limits;
@@ -95,7 +100,7 @@ void MpsSimulation::move_solids(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed ||
-        s.group[i] == geometry::kInterfaceGroup)
+        s.group[i] == geometry::kInterfaceGroup || s.group[i] >= geometry::kBodyGroupBase)
       continue;
     const Vec2 old = s.velocity[i];
     if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
@@ -104,6 +109,8 @@ void MpsSimulation::move_solids(double dt) {
     s.acceleration[i] = (s.velocity[i] - old) / dt;
     s.position[i] += s.velocity[i] * dt;
   }
+  if (!settling_)
+    for (bodies::RigidBody& b : bodies_) b.move(time_ + dt, dt, s);  // rigid, with its velocity
   // The interface row moves with the lower region (seed eq. 4, Fig. 3; coupling/interface.hpp).
   if (interface_ && !settling_) interface_->begin_step(s, dt, gravity_);
 }
@@ -130,6 +137,47 @@ class CoupledPpeOperator final : public pressure::LinearOperator {
   const coupling::HybridInterface& c_;
 };
 }  // namespace
+
+bool MpsSimulation::coupled_solve() const {
+  return interface_ && interface_->implicit() && !settling_;
+}
+
+pressure::SolveInfo MpsSimulation::solve_pressure(std::span<const double> b, std::span<double> x) {
+  if (coupled_solve()) return solver_->solve(CoupledPpeOperator(ppe_, *interface_), b, x);
+  return solver_->solve(pressure::CsrOperator(ppe_.a, true, ppe_.row_id), b, x);
+}
+
+void MpsSimulation::measure_added_mass(bodies::RigidBody& body, double dt) {
+  ParticleSet& s = particles_;
+  const std::size_t n = s.size();
+  bodies::Matrix3 m{};
+  for (int k = 0; k < 3; ++k) {
+    if (!body.free(k)) continue;
+    response_acc_.assign(n, Vec2{0.0, 0.0});
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.group[i] == body.group()) response_acc_[i] = body.unit_mode(k, s.position[i]);
+    pressure::solid_response_rhs(s, neighbors_, ref_, case_.pressure, case_.fluid.density, dt,
+                                 response_acc_, ppe_, response_b_);
+    response_x_.assign(response_b_.size(), 0.0);
+    solve_pressure(response_b_, response_x_);
+    response_p_.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (ppe_.row_of[i] >= 0) response_p_[i] = response_x_[ppe_.row_of[i]];
+    Vec2 f;
+    double moment = 0.0;
+    body.pressure_loads(s, response_p_, 0.0, ref_.re_n, false, f, moment);
+    m[0][k] = -f.x;  // the load is -M_A a for the unit acceleration a = e_k
+    m[1][k] = -f.z;
+    m[2][k] = -moment;
+  }
+  // The exact added mass is symmetric; keep the free block, symmetrised.
+  bodies::Matrix3 sym{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (body.free(i) && body.free(j)) sym[i][j] = 0.5 * (m[i][j] + m[j][i]);
+  for (int i = 0; i < 3; ++i) sym[i][i] = std::max(sym[i][i], 0.0);
+  body.set_added_mass(sym);
+}
 
 double MpsSimulation::gravity_at(double t) const {
   const double ramp = case_.time.gravity_ramp;
@@ -180,16 +228,12 @@ StepReport MpsSimulation::advance(double dt) {
   }
   {
     ScopedTimer t(times_.ppe_solve);
-    pressure::SolveInfo info;
-    if (interface_ && interface_->implicit() && !settling_) {
+    if (coupled_solve()) {
       // (A - C) P = b - C P^n: the interface velocity responds to the pressure change.
       interface_->prepare_implicit(s, neighbors_, ppe_, dt);
       interface_->apply_implicit(ppe_.x, ppe_.b);  // x holds P^n (warm start)
-      info = solver_->solve(CoupledPpeOperator(ppe_, *interface_), ppe_.b, ppe_.x);
-    } else {
-      info = solver_->solve(pressure::CsrOperator(ppe_.a, true, ppe_.row_id), ppe_.b,
-                            ppe_.x);  // seed eq. (3)
     }
+    const pressure::SolveInfo info = solve_pressure(ppe_.b, ppe_.x);  // seed eq. (3)
     rep.ppe_iterations = info.iterations;
     rep.ppe_residual = info.relative_residual;
     rep.ppe_converged = info.converged;
@@ -204,6 +248,14 @@ StepReport MpsSimulation::advance(double dt) {
   if (interface_ && !settling_) {
     ScopedTimer t(times_.solids);
     interface_->finish_step(s, dt, gravity_);  // implicit: Phi and the interface velocity at t + dt
+  }
+  if (!bodies_.empty() && !settling_) {
+    ScopedTimer t(times_.bodies);
+    for (bodies::RigidBody& b : bodies_) {
+      if (b.any_free() && b.steps_since_added_mass() >= b.spec().added_mass_interval)
+        measure_added_mass(b, dt);  // stabilises the coupling (rigid_body.hpp)
+      b.update(s, gravity_, ref_.re_n, dt, time_ + dt);  // loads from P^{n+1}, then velocities
+    }
   }
   {
     ScopedTimer t(times_.correction);
@@ -242,13 +294,18 @@ std::size_t MpsSimulation::remove_lost_particles() {
                                           kind_name(s.kind[i]), s.id[i], time_));
       const bool far = r.x < domain_.x_min - wx || r.x > domain_.x_max + wx ||
                        r.z < domain_.z_min - wz || r.z > domain_.z_max + wz;
-      if (far)
+      if (far) {
+        const std::int32_t g = s.group[i];
+        const std::string what =
+            g == geometry::kInterfaceGroup ? "MPS/BEM interface"
+            : g == geometry::kWaveMakerGroup
+                ? "wave maker"
+                : "body '" + case_.bodies[g - geometry::kBodyGroupBase].name + "'";
         throw SimulationError(fmt::format(
-            "{} particle {} of a moving {} left the domain at t = {:.6g} s: it is at (x, z) = "
-            "({:.4g}, {:.4g}) m; the {} is unstable",
-            kind_name(s.kind[i]), s.id[i],
-            s.group[i] == geometry::kInterfaceGroup ? "MPS/BEM interface" : "wave maker", time_,
-            r.x, r.z, s.group[i] == geometry::kInterfaceGroup ? "coupling" : "wave maker motion"));
+            "{} particle {} of the moving {} left the domain at t = {:.6g} s: it is at (x, z) = "
+            "({:.4g}, {:.4g}) m; its motion is unstable",
+            kind_name(s.kind[i]), s.id[i], what, time_, r.x, r.z));
+      }
       continue;
     }
     if (bad || outside) {

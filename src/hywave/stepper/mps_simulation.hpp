@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hywave/bodies/rigid_body.hpp"
 #include "hywave/coupling/interface.hpp"
 #include "hywave/io/case.hpp"
 #include "hywave/mps/kernel.hpp"
@@ -19,7 +20,7 @@ namespace hywave {
 /// Wall-clock seconds spent in each phase since the start of the run.
 struct PhaseTimes {
   double neighbors = 0, solids = 0, explicit_step = 0, ppe_assembly = 0, ppe_solve = 0,
-         correction = 0, output = 0;
+         correction = 0, bodies = 0, output = 0;
 };
 
 struct StepReport {
@@ -62,6 +63,8 @@ class MpsSimulation {
   std::size_t initial_fluid_particles() const { return n_fluid_initial_; }
   /// The MPS/BEM interface of a hybrid run; null for pure MPS.
   const coupling::HybridInterface* hybrid_interface() const { return interface_.get(); }
+  /// The rigid bodies of the case, in its order.
+  const std::vector<bodies::RigidBody>& bodies() const { return bodies_; }
   /// Fluid particles are lost when they leave this box [m].
   const LimitParameters& domain() const { return domain_; }
 
@@ -69,6 +72,11 @@ class MpsSimulation {
   void refresh_neighbors();
   void move_solids(double dt);
   std::size_t remove_lost_particles();
+  /// Solves the PPE of the step for a unit acceleration of each free degree of freedom of `body`
+  /// and gives the body the added-mass matrix that results (bodies/rigid_body.hpp).
+  void measure_added_mass(bodies::RigidBody& body, double dt);
+  pressure::SolveInfo solve_pressure(std::span<const double> b, std::span<double> x);
+  bool coupled_solve() const;  ///< the PPE carries the implicit interface term
 
   Case case_;
   mps::ReferenceValues ref_;
@@ -78,6 +86,7 @@ class MpsSimulation {
   pressure::PpeSystem ppe_;
   std::unique_ptr<coupling::HybridInterface> interface_;
   std::unique_ptr<wavemakers::PlungerMotion> plunger_;
+  std::vector<bodies::RigidBody> bodies_;
   PhaseTimes times_;
   LimitParameters domain_;
 
@@ -96,6 +105,8 @@ class MpsSimulation {
   std::vector<double> scratch_dbl_;
   std::vector<Vec2> shift_vec_, shift_du_;  // particle shifting
   std::vector<std::uint8_t> lost_flag_;
+  std::vector<Vec2> response_acc_;  // added-mass measurement
+  std::vector<double> response_b_, response_x_, response_p_;
 };
 
 }  // namespace hywave

@@ -47,12 +47,26 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
       .add("ppe_assembly", ph.ppe_assembly)
       .add("ppe_solve", ph.ppe_solve)
       .add("correction", ph.correction)
+      .add("bodies", ph.bodies)
       .add("output", ph.output);
   if (const auto* in = sim.hybrid_interface()) {
     phases.add("bem_assembly", in->assembly_seconds())
         .add("bem_factorization", in->factorization_seconds())
         .add("bem_solve", in->solve_seconds())
         .add("coupling_exchange", in->exchange_seconds());
+  }
+  io::JsonObject bodies;  // the last state of each body and its measured added mass
+  for (const auto& b : sim.bodies()) {
+    const auto& m = b.added_mass();
+    io::JsonObject o;
+    o.add("x", b.position().x)
+        .add("z", b.position().z)
+        .add("theta", b.angle())
+        .add("added_mass_sway", m[0][0])
+        .add("added_mass_heave", m[1][1])
+        .add("added_inertia_roll", m[2][2])
+        .add("added_mass_sway_roll", m[0][2]);
+    bodies.add(b.spec().name, std::move(o));
   }
   io::JsonObject ref;
   ref.add("n0", sim.reference().n0)
@@ -79,6 +93,7 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
       .add("ppe_worst_residual", st.ppe_worst_residual)
       .add("lost_particles", sim.lost_particles())
       .add("reference", std::move(ref));
+  if (!bodies.empty()) o.add("bodies", std::move(bodies));
   return o;
 }
 
@@ -104,6 +119,28 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   if (sim.hybrid_interface())
     interface_csv = std::make_unique<io::CsvWriter>(out / "interface.csv",
                                                     std::vector<std::string>{"x", "phi", "u", "w"});
+  // Rigid bodies: one row per body and probe sample (bodies/rigid_body.hpp for the signs).
+  std::unique_ptr<io::CsvWriter> bodies_csv;
+  if (!sim.bodies().empty()) {
+    bodies_csv = std::make_unique<io::CsvWriter>(
+        out / "bodies.csv",
+        std::vector<std::string>{"body", "x", "z", "theta", "u", "w", "omega", "fx", "fz", "my",
+                                 "mooring_fx", "deck_water"});
+    io::JsonObject names;  // keyed by the body column of bodies.csv
+    for (std::size_t k = 0; k < sim.bodies().size(); ++k) {
+      const auto& b = sim.bodies()[k];
+      io::JsonObject o;
+      o.add("name", b.spec().name)
+          .add("mass", b.spec().mass)
+          .add("inertia", b.spec().inertia)
+          .add("x_g", b.spec().center_of_gravity.x)
+          .add("z_g", b.spec().center_of_gravity.z);
+      names.add(std::to_string(k), std::move(o));
+    }
+    io::JsonObject o;
+    o.add("bodies", std::move(names));
+    io::write_json_file(out / "bodies.json", o);
+  }
   std::vector<double> values;
   RunStats st;
   const auto t_start = Clock::now();
@@ -115,6 +152,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     io::write_vtu(out / name, sim.particles(), sim.time());
     pvd.add_frame(sim.time(), out / name);
     probe_csv.flush();
+    if (bodies_csv) bodies_csv->flush();
     if (const auto* in = sim.hybrid_interface()) {
       for (std::size_t k = 0; k < in->node_x().size(); ++k) {
         const Vec2 v = in->velocity_at(in->node_x()[k]);
@@ -129,6 +167,23 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     const auto t0 = Clock::now();
     probe_set.sample(sim.particles(), values);
     probe_csv.add_row(sim.time(), values);
+    for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+      const auto& body = sim.bodies()[b];
+      const auto& l = body.loads();
+      const double row[12] = {double(b),
+                              body.position().x,
+                              body.position().z,
+                              body.angle(),
+                              body.velocity().x,
+                              body.velocity().z,
+                              body.angular_velocity(),
+                              l.fluid_force.x,
+                              l.fluid_force.z,
+                              l.fluid_moment,
+                              l.mooring_x,
+                              body.deck_water(sim.particles(), c.spacing)};
+      bodies_csv->add_row(sim.time(), row);
+    }
     sim.phase_times().output += seconds_since(t0);
   };
   auto write_summary = [&](const std::string& status, const std::string& message) {
@@ -183,6 +238,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     // Keep what the run produced so far, then report.
     try {
       probe_csv.flush();
+      if (bodies_csv) bodies_csv->flush();
     } catch (const IoError&) {
     }
     write_summary("failed", e.what());
