@@ -23,7 +23,8 @@
 // vertical behind it has the outgoing condition dphi/dnu = -i k0 phi. The beach is needed because
 // the discretized free surface carries a wave whose wavenumber differs from k0 by O((k0 dx)^2):
 // the outgoing condition alone, exact for k0, then reflected ~1 % of the wave, and A, B changed
-// by ~1 % with the truncation length (first version; see the git history).
+// by ~1 % with the truncation length (measured while this module was written; with the beach
+// they change by < 0.02 %, tests/verification/test_radiation.cpp).
 //
 // Pressure and force: p = -rho dPhi/dt = -rho Re[i omega V_k phi_k e^{i omega t}]; the force
 // (moment) the fluid exerts on the body is F_j = int p nu_j ds with nu = -n the normal pointing
@@ -31,23 +32,25 @@
 // velocity) gives
 //   A_jk - i B_jk / omega = -rho int_hull phi_k n_j ds,
 // i.e. A_jk = -rho Re int phi_k n_j ds and B_jk = rho omega Im int phi_k n_j ds; with these
-// signs A_11 > 0 and B_11 >= 0 (B is the radiated power, Newman sec. 6.18). Units: A_00, A_11
-// [kg/m], A_22 [kg m] (per metre of width), B likewise per second.
+// signs the heave terms A_11 > 0 and B_11 >= 0 (indices from 0: 0 sway, 1 heave, 2 roll; B is
+// the radiated power, Newman sec. 6.18). Units: A_00, A_11 [kg/m], A_22 [kg m], A_02 [kg]
+// (per metre of width), B likewise per second.
 //
 // Far field: the free-surface elevation eta = -(1/g) dPhi/dt|_{z=0} is, far from the body,
 //   eta(x, t) = Re[V_k a_k^{+/-} e^{i (omega t -/+ k0 (x - x_c))}]   for x -> +/- infinity,
 // x_c the waterline centre. a^{+/-} is obtained by projecting the free-surface phi over the
 // measurement window (one wavelength, so that a residual reflected wave drops out) on
 // e^{-/+ i k0 (x - x_c)}; its modulus is accurate, its phase only to O(dk x) (numerical
-// dispersion dk over the distance x from the body). The energy flux of the radiated waves, sum over both sides of (1/2) rho g |a V|^2
-// c_g, equals the mean power (1/2) B_kk |V|^2 (Newman eq. 6.169 in 2D): a check of the solver.
+// dispersion dk over the distance x from the body). The energy flux of the radiated waves, the
+// sum over both sides of (1/2) rho g |a V|^2 c_g, equals the mean power (1/2) B_kk |V|^2
+// (Newman sec. 6.18): a check of the solver.
 //
 // Method: Rankine-source (direct) BEM on the closed boundary of the truncated fluid domain,
 // constant elements with collocation at the element midpoints, with the exact integrals of
 // kernels.hpp (G = -(1/2 pi) ln r, normal outward from the fluid domain, c = 1/2 at a midpoint):
 //   (1/2) phi_i + sum_j H_ij phi_j = sum_j G_ij q_j,   q = dphi/dnu (nu: outward of the domain),
-// with q = -n_k on the hull, K phi on the free surface, 0 on the bottom and -i k0 phi on the
-// truncations, so phi is the only unknown; one complex dense LU (Eigen PartialPivLU) serves the
+// with q = -n_k on the hull, K phi (K (1 - i mu / omega) phi in the beach) on the free surface,
+// 0 on the bottom and -i k0 phi on the truncations, so phi is the only unknown; one complex dense LU (Eigen PartialPivLU) serves the
 // three modes. A Rankine-source BEM with a truncated free surface was chosen over a free-surface
 // Green function (John 1950) because it needs only the kernels the project already has, treats
 // any finite depth and any hull polygon, and its truncation and mesh errors are measured by the
@@ -60,9 +63,9 @@
 //
 // omega = +infinity is accepted: the high-frequency limit phi = 0 on z = 0 (K -> infinity),
 // with dphi/dn = 0 on truncation verticals 3 h from the waterline and no beach; then B = 0 and
-// the wave amplitudes are 0. It is known in closed form for a
-// half-immersed circle in deep water: A_11 = rho pi a^2 / 2 (Korotkin, "Added Masses of Ship
-// Structures", 2009, sec. 5, floating cylinders).
+// the wave amplitudes are 0. It is known in closed form for a half-immersed circle in deep
+// water: A_11 = rho pi a^2 / 2 (Korotkin, "Added Masses of Ship Structures", 2009, ch. 5,
+// floating cylinders).
 //
 // Natural periods (uncoupled, undamped): T = 2 pi sqrt((M + A_kk(2 pi / T)) / C), solved for T
 // by a safeguarded secant iteration; heave C = rho g B_wl, roll C = rho g (I_wp + V (z_B - z_G))
@@ -112,7 +115,7 @@ struct RadiationOptions {
   double gravity = 9.81;                  ///< g [m/s^2]
   double density = 1000.0;                ///< rho [kg/m^3]
   double elements_per_wavelength = 40.0;  ///< free-surface elements per wavelength far away
-  double elements_per_body_length = 40.0; ///< hull elements per max(beam, draft)
+  double elements_per_body_length = 80.0; ///< hull elements per max(beam, draft)
   /// Distance from each waterline point to the start of the absorbing beach [m]; the last
   /// wavelength before it is where the far-field amplitude is measured. 0 = automatic,
   /// max(3 h, wavelength / 2) + wavelength (at omega = infinity: 3 h, no beach).
