@@ -8,6 +8,7 @@
 #include <iostream>
 #include <omp.h>
 
+#include "hywave/geometry/polygon.hpp"
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/stepper/runner.hpp"
@@ -48,6 +49,34 @@ class ProgressDisplay {
 };
 
 }  // namespace
+
+/// Mass properties of a body and, in a channel, how far it sits from floating equilibrium in
+/// calm water (z = 0) at rest.
+void print_body_statics(const hywave::Case& c, const hywave::BodySpec& b) {
+  using hywave::geometry::area_properties;
+  using hywave::geometry::clip_below;
+  fmt::print("# body '{}': mass {:.6g} kg/m, inertia {:.6g} kg m^2/m about G = ({:.6g}, {:.6g}) m\n",
+             b.name, b.mass, b.inertia, b.center_of_gravity.x, b.center_of_gravity.z);
+  if (!c.channel.enabled) return;
+  auto displaced = [&](double dz) {  // water mass displaced with the rest hull moved up by dz
+    std::vector<hywave::Vec2> h = b.hull;
+    for (auto& p : h) p.z += dz;
+    const auto wet = clip_below(h, 0.0);
+    return wet.size() < 3 ? 0.0 : c.fluid.density * area_properties(wet).area;
+  };
+  double lo = -10.0, hi = 10.0;  // displaced(dz) falls as dz grows
+  if (displaced(lo) < b.mass) {
+    fmt::print("#   it is heavier than the water its hull can displace: it sinks\n");
+    return;
+  }
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (displaced(mid) > b.mass ? lo : hi) = mid;
+  }
+  fmt::print("#   at rest it displaces {:.6g} kg/m of water; it floats in calm water when moved up "
+             "by {:.4g} m from its rest position\n",
+             displaced(0.0), std::abs(lo + hi) < 2e-9 ? 0.0 : 0.5 * (lo + hi));
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"hywave: a 2D hybrid particle (MPS) and boundary element numerical wave tank"};
@@ -93,6 +122,7 @@ int main(int argc, char** argv) {
                  c.time.dt > 0 ? "fixed" : "adaptive (CFL)", e.first_dt, e.estimated_steps);
       fmt::print("# estimated wall time: {} on {} thread(s)\n", human_seconds(e.estimated_seconds),
                  omp_get_max_threads());
+      for (const hywave::BodySpec& b : c.bodies) print_body_statics(c, b);
       return 0;
     }
 

@@ -40,9 +40,10 @@ import hywave_io  # noqa: E402
 from report_format import fmt_s, pf  # noqa: E402
 import render  # noqa: E402
 import waves  # noqa: E402
+import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
-CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel"]
+CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -53,6 +54,9 @@ DAMBREAK_REL_TOL = 0.05
 DAMBREAK_T_MAX = 3.0
 WAVELENGTH_REL_TOL = 0.02   # issue target: within 2% of linear theory (aim 1%)
 SLOSH_PERIOD_TOL = 0.02     # the same accuracy for a standing wave's period
+FLOAT_DRAFT_TOL = 0.02      # issue 4: a box of density rho/2 floats at half its height within 2%
+FLOAT_FORCE_TOL = 0.01      # a fixed box feels the weight of the water it displaces within 1%
+FLOAT_PERIOD_TOL = 0.05     # heave natural period within 5% of linear theory
 DAMBREAK_L = 0.146          # column width [m] of examples/dambreak.yaml
 HYDRO_DEPTH = 0.5           # water depth [m] of examples/hydrostatic.yaml, surface at z = 0
 # The settled variant of the hydrostatic tank (information only).
@@ -70,12 +74,16 @@ SETTINGS = {
         "hydrostatic": {"set": {}, "end": 2.0, "avg": (1.0, 2.0)},
         "dambreak": {"end": 0.4, "spacings": [0.0073, 0.00365], "optional": [0.001825],
                      "primary": 0.00365},
+        "floating": {"spacing": 0.005, "eq_end": 3.0, "decay_end": 5.0, "green_end": 10.0,
+                     "green_spacing": 0.01},
     },
     "quick": {
         "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
         "sloshing": {"end": 2.5, "spacings": [0.01]},
         "hydrostatic": {"set": {"spacing": 0.02}, "end": 1.0, "avg": (0.5, 1.0)},
         "dambreak": {"end": 0.26, "spacings": [0.0073], "optional": [], "primary": 0.0073},
+        "floating": {"spacing": 0.01, "eq_end": 2.0, "decay_end": 4.0, "green_end": 4.0,
+                     "green_spacing": 0.02},
     },
 }
 
@@ -739,6 +747,172 @@ def validate_channel(r, figdir):
     return lines
 
 
+def validate_floating(r, figdir):
+    """Issue 4: equilibrium, fixed-box force, heave and roll decay against linear theory, and the
+    paper's green-water case in hybrid and pure MPS."""
+    cfg = SETTINGS[r.mode]["floating"]
+    l0 = cfg["spacing"]
+    heave_case, roll_case = "examples/floating_heave_decay.yaml", "examples/floating_roll_decay.yaml"
+    green_case = "examples/floating_greenwater.yaml"
+    B, H, rho_b, x_g = 0.3, 0.15, 500.0, 2.0  # the box of the decay examples
+    draft = H * rho_b / 1000.0
+    at_rest = {"spacing": l0, "bodies.0.initial.offset": "[0,0]"}
+    fixed = dict(at_rest, **{"bodies.0.motion": "{sway: fixed, heave: fixed, roll: fixed}",
+                             "time.settle": 1.5, "time.settle_damping": 0.15,
+                             "probes": f"[{{name: p_side, kind: pressure, x: 1.0, z: {-draft}}}]"})
+    jobs = [("equilibrium", heave_case, cfg["eq_end"], at_rest),
+            ("fixed", heave_case, cfg["eq_end"], fixed),
+            ("heave", heave_case, cfg["decay_end"], {"spacing": l0}),
+            ("roll", roll_case, cfg["decay_end"], {"spacing": l0}),
+            ("green_hybrid", green_case, cfg["green_end"], {"spacing": cfg["green_spacing"]}),
+            ("green_pure", green_case, cfg["green_end"],
+             {"spacing": cfg["green_spacing"], "hybrid": "false"})]
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        res = dict(pool.map(lambda j: (j[0], r.run(f"floating_{j[0]}", j[1], j[2], j[3])), jobs))
+    lines = ["## Floating bodies", "",
+             "Rigid hulls of wall particles (`src/hywave/bodies/rigid_body.hpp`): loads from the "
+             "pressure on the hull, Newton-Euler motion with the discrete added mass stabilising "
+             "the coupling. The box of `examples/floating_heave_decay.yaml`: 0.3 m wide, 0.15 m "
+             "high, density 500 kg/m^3, in the middle of a 4 m hybrid channel (h = 0.5 m, "
+             f"interface at z = -0.15 m), l0 = {l0} m (60 x 30 particles for the box at 0.005 m). "
+             "Linear theory from `build/tools/hywave_radiation`, the project's frequency-domain "
+             "radiation BEM (`src/hywave/bem/radiation.hpp`, verified by energy balance, "
+             "reciprocity and convergence in tests/verification/test_radiation.cpp).", ""]
+
+    def ok_run(name):
+        outdir, summ, cmd = res[name]
+        if summ is None or summ.get("status") != "completed":
+            lines.append(f"- {name}: **run failed**: {summ.get('message') if summ else 'no summary'}")
+            lines.append("")
+            return None
+        return outdir
+
+    rows = ["| check | measured | target | result |", "|---|---|---|---|"]
+    # Equilibrium: the box at rest at half its height, released: where does it float?
+    d = ok_run("equilibrium")
+    if d:
+        b = bodies.read_bodies(d)["box"]
+        m = b["t"] >= 1.0
+        draft_meas = draft - np.mean(b["z"][m])
+        err = draft_meas / draft - 1
+        drift = abs(np.mean(b["x"][m]) - x_g)
+        roll = float(np.max(np.abs(b["theta"])))
+        rows.append(f"| equilibrium draft of the rho/2 box (mean over t >= 1 s) | {1e3 * draft_meas:.2f} "
+                    f"mm ({100 * err:+.2f} % of H/2 = {1e3 * draft:.1f} mm) | within "
+                    f"{100 * FLOAT_DRAFT_TOL:.0f} % | {pf(abs(err) <= FLOAT_DRAFT_TOL)} |")
+        rows.append(f"| mean sway drift / largest roll | {1e3 * drift:.2f} mm / "
+                    f"{np.degrees(roll):.2f} deg | < 2 l0 / < 3 deg | "
+                    f"{pf(drift < 2 * l0 and np.degrees(roll) < 3)} |")
+    d = ok_run("fixed")
+    if d:
+        b = bodies.read_bodies(d)["box"]
+        pr = hywave_io.read_probes(d)
+        m = b["t"] >= 0.5
+        fz = float(np.mean(b["fz"][m]))
+        nominal = 1000.0 * 9.81 * B * draft
+        # The level the fluid's own pressure implies beside the body, at the depth of its bottom.
+        eta_p = float(np.mean(pr["p_side"][pr["t"] >= 0.5])) / 9810.0 - draft
+        local = 1000.0 * 9.81 * B * (draft + eta_p)
+        err = fz / local - 1
+        rows.append(f"| fixed box: vertical force / weight of displaced water (level from the "
+                    f"fluid's pressure beside it, {1e3 * eta_p:+.2f} mm) | {fz:.2f} / {local:.2f} N/m "
+                    f"({100 * err:+.2f} %) | within {100 * FLOAT_FORCE_TOL:.0f} % | "
+                    f"{pf(abs(err) <= FLOAT_FORCE_TOL)} |")
+        rows.append(f"| fixed box: vertical force / nominal rho g B D (calm level z = 0) | {fz:.2f} / "
+                    f"{nominal:.2f} N/m ({100 * (fz / nominal - 1):+.2f} %) | (information: the "
+                    f"MPS hydrostatic level bias) | - |")
+    decay_fig = []
+    for name, dof, col in (("heave", "heave", "z"), ("roll", "roll", "theta")):
+        d = ok_run(name)
+        if not d:
+            continue
+        th = bodies.theory(d, os.path.relpath(r.build, ROOT))
+        b = bodies.read_bodies(d)["box"]
+        f = bodies.decay_fit(b["t"], b[col])
+        tn, zt = th["natural"][dof]["period"], th["natural"][dof]["damping_ratio"]
+        if f is None:
+            rows.append(f"| {dof} decay | no decay found | - | FAIL |")
+            continue
+        e = f["period_natural"] / tn - 1
+        target = f"within {100 * FLOAT_PERIOD_TOL:.0f} %" if dof == "heave" else "compared"
+        ok = pf(abs(e) <= FLOAT_PERIOD_TOL) if dof == "heave" else "-"
+        rows.append(f"| {dof} natural period (damped-cosine fit, t = {f['t_fit'][0]:.2f}-"
+                    f"{f['t_fit'][1]:.2f} s) | {f['period_natural']:.4f} s vs theory {tn:.4f} s "
+                    f"({100 * e:+.2f} %) | {target} | {ok} |")
+        rows.append(f"| {dof} damping ratio | {f['zeta']:.3f} vs linear radiation damping "
+                    f"{zt:.3f} | compared | - |")
+        decay_fig.append((dof, col, b, f, th["natural"][dof]))
+    lines += rows + [""]
+    lines += ["Commands:", ""] + [f"- {k}: `{' '.join(v[2])}`" for k, v in res.items()] + [""]
+    if decay_fig:
+        fig, axes = plt.subplots(len(decay_fig), 1, figsize=(8, 3 * len(decay_fig)))
+        axes = np.atleast_1d(axes)
+        for ax, (dof, col, b, f, nat) in zip(axes, decay_fig):
+            scale, unit = (1e3, "mm") if col == "z" else (np.degrees(1), "deg")
+            ax.plot(b["t"], scale * b[col], lw=1, label="hywave")
+            # Linear theory from the same start: damped cosine with theory's period and damping.
+            wn, zeta = 2 * np.pi / nat["period"], nat["damping_ratio"]
+            wd = wn * np.sqrt(1 - zeta ** 2)
+            tt = b["t"]
+            q0 = b[col][0] - f["equilibrium"]
+            lin = f["equilibrium"] + q0 * np.exp(-zeta * wn * tt) * (
+                np.cos(wd * tt) + zeta * wn / wd * np.sin(wd * tt))
+            ax.plot(tt, scale * lin, "k--", lw=0.8, label="linear theory (radiation BEM)")
+            ax.plot(f["t"], scale * f["fit"], "r:", lw=0.8, label="damped-cosine fit")
+            ax.set_ylabel(f"{dof} [{unit}]")
+            ax.legend(fontsize=7)
+            ax.grid(alpha=0.3)
+        axes[-1].set_xlabel("t [s]")
+        axes[0].set_title(f"Free decay of the 0.3 m x 0.15 m box, l0 = {l0} m")
+        lines += save_figure(fig, figdir, "floating_decay.png", "heave and roll decay")
+    # The paper's case: motions (Fig. 11) and close-ups (Fig. 10).
+    lines += ["### Green water on a moored hull (the seed paper's Figs. 9-11)", "",
+              "`examples/floating_greenwater.yaml`: the T = 1.0 s plunger channel with a 0.4 m x "
+              "0.1 m hull of freeboard 15 mm in its middle, two horizontal springs, l0 = "
+              f"{cfg['green_spacing']} m, {cfg['green_end']:g} s, hybrid and pure MPS.", "",
+              "| model | particles | wall time | max sway [mm] | heave range [mm] | max roll [deg] "
+              "| max water on deck [kg/m] |", "|---|---:|---:|---:|---:|---:|---:|"]
+    greens = []
+    for name, label in (("green_hybrid", "hybrid"), ("green_pure", "pure MPS")):
+        d = ok_run(name)
+        if not d:
+            continue
+        summ = res[name][1]
+        b = bodies.read_bodies(d)["hull"]
+        greens.append((label, d, b))
+        lines.append(f"| {label} | {summ['n_particles']['total']} | {fmt_s(summ['wall_time_s'])} | "
+                     f"{1e3 * np.max(np.abs(b['x'] - b['x'][0])):.1f} | "
+                     f"{1e3 * (np.max(b['z']) - np.min(b['z'])):.1f} | "
+                     f"{np.degrees(np.max(np.abs(b['theta']))):.2f} | {np.max(b['deck_water']):.2f} |")
+    lines.append("")
+    if greens:
+        fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
+        for label, d, b in greens:
+            axes[0].plot(b["t"], 1e3 * (b["x"] - b["x"][0]), lw=1, label=label)
+            axes[1].plot(b["t"], 1e3 * (b["z"] - b["z"][0]), lw=1, label=label)
+            axes[2].plot(b["t"], np.degrees(b["theta"]), lw=1, label=label)
+            axes[3].plot(b["t"], b["deck_water"], lw=1, label=label)
+        for ax, lab in zip(axes, ["sway [mm]", "heave [mm]", "roll [deg]", "water on deck [kg/m]"]):
+            ax.set_ylabel(lab)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+        axes[-1].set_xlabel("t [s]")
+        axes[0].set_title("Moored hull in T = 1.0 s waves (cf. the seed paper's Fig. 11)")
+        lines += save_figure(fig, figdir, "floating_greenwater_motions.png", "hull motions")
+        label, d, b = greens[0]
+        k = int(np.argmax(b["deck_water"]))
+        t_green = float(b["t"][k]) if b["deck_water"][k] > 0 else float(b["t"][-1])
+        for tt, nm in ((t_green, "floating_greenwater_deck.png"),):
+            try:
+                render.render(d, os.path.join(figdir, nm), time=tt, field="velocity",
+                              window=[1.9, 3.1, -0.2, 0.15],
+                              title=f"{label}, t = {tt:.2f} s (most water on deck)")
+                lines += [f"![close-up around the hull](figures/{nm})", ""]
+            except Exception as e:  # noqa: BLE001
+                lines += [f"(snapshot failed: {e})", ""]
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -776,6 +950,42 @@ def machine_lines(r):
     ]
 
 
+def previous_sections(report):
+    """{case: lines} of an existing report, split at the <!-- case: NAME --> markers; a report
+    written before the markers existed is split at its '## ' headings by the titles each case
+    writes. '_header' holds the previous report's date and git lines."""
+    try:
+        with open(report) as f:
+            text = f.read().splitlines()
+    except OSError:
+        return {}
+    out, cur = {}, None
+    header = [ln[2:] for ln in text if ln.startswith("- date:") or ln.startswith("- hywave:")]
+    if any(ln.startswith("<!-- case: ") for ln in text):
+        for ln in text:
+            m = re.match(r"<!-- (/?)case: (\w+) -->", ln)
+            if m:
+                cur = None if m.group(1) else m.group(2)
+                if cur:
+                    out[cur] = []
+            elif cur:
+                out[cur].append(ln)
+    else:
+        titles = {"## Hydrostatic": "hydrostatic", "## Dam break": "dambreak", "## BEM": "bem",
+                  "## Sloshing": "sloshing", "## Wave channel": "channel",
+                  "## Floating": "floating"}
+        for ln in text:
+            if ln.startswith("## "):
+                cur = next((v for k, v in titles.items() if ln.startswith(k)), None)
+                if cur:
+                    out.setdefault(cur, [])
+            if cur:
+                out[cur].append(ln)
+    if header:
+        out["_header"] = "; ".join(header)
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default="build", help="CMake build folder (default: build)")
@@ -801,10 +1011,16 @@ def main(argv=None):
     only = args.only or CASES
     t_start = time.time()
 
+    # Sections of the existing report, by case, so that a run with --only replaces its own
+    # sections and keeps the others (each says where its runs and commands came from).
+    kept = previous_sections(report) if args.only else {}
     body = []
     for name in CASES:
         if name not in only:
+            if name in kept:
+                body += [f"<!-- case: {name} -->"] + kept[name] + [f"<!-- /case: {name} -->"]
             continue
+        body.append(f"<!-- case: {name} -->")
         try:
             if name == "hydrostatic":
                 body += validate_hydrostatic(r, figdir)
@@ -816,16 +1032,24 @@ def main(argv=None):
                 body += validate_sloshing(r, figdir)
             elif name == "channel":
                 body += validate_channel(r, figdir)
+            elif name == "floating":
+                body += validate_floating(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]
+        body.append(f"<!-- /case: {name} -->")
 
     head = ["<!-- Generated by scripts/validate.py; never edit by hand: rerun the script. -->", "",
             "# hywave validation", "",
             "Generated by `scripts/validate.py`; do not edit by hand.", ""]
     head += machine_lines(r)
     head += [f"- cases: {', '.join(only)}; report written in {fmt_s(time.time() - t_start)} "
-             "(including runs made this time)", ""]
+             "(including runs made this time)"]
+    if kept:
+        head += [f"- sections kept from the previous report (their own runs and commands are "
+                 f"quoted in them): {', '.join(k for k in CASES if k in kept and k not in only)}"
+                 + (f"; previous report's header: {kept['_header']}" if kept.get("_header") else "")]
+    head += [""]
     if r.failures:
         head += ["**Failed runs:**", ""] + [f"- {n}: {m}" for n, m in r.failures] + [""]
     else:

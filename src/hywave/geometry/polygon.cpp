@@ -113,4 +113,19 @@ AreaProperties area_properties(std::span<const Vec2> poly) {
   return r;
 }
 
+std::vector<Vec2> clip_below(std::span<const Vec2> poly, double level) {
+  std::vector<Vec2> out;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = poly[i], q = poly[(i + 1) % n];
+    const bool p_in = p.z <= level, q_in = q.z <= level;
+    if (p_in) out.push_back(p);
+    if (p_in != q_in) {
+      const double s = (level - p.z) / (q.z - p.z);
+      out.push_back(p + (q - p) * s);
+    }
+  }
+  return out;
+}
+
 }  // namespace hywave::geometry

@@ -19,6 +19,10 @@ struct AreaProperties {
 };
 AreaProperties area_properties(std::span<const Vec2> poly);
 
+/// The part of a simple polygon below the horizontal line z = level (Sutherland-Hodgman clip
+/// against one half-plane); empty when nothing lies below.
+std::vector<Vec2> clip_below(std::span<const Vec2> poly, double level);
+
 /// Even-odd rule; points exactly on an edge may fall either way.
 bool contains(std::span<const Vec2> poly, Vec2 p);
 
