@@ -1,5 +1,6 @@
 // hywave command-line interface: argument handling, progress display and error reporting only.
 // Everything else is the library (hywave::core).
+#include <csignal>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 #include <iostream>
 #include <omp.h>
 
+#include "hywave/geometry/lattice.hpp"
 #include "hywave/geometry/polygon.hpp"
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
@@ -18,6 +20,10 @@ namespace {
 constexpr int kExitInput = 2;       // bad case file, override or arguments
 constexpr int kExitSimulation = 3;  // the run went unstable or failed
 constexpr int kExitIo = 4;          // output could not be written
+constexpr int kExitInterrupted = 130;  // stopped by SIGINT or SIGTERM (after a clean stop)
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 std::string human_seconds(double s) {
   if (!(s >= 0)) return "?";
@@ -57,6 +63,10 @@ void print_body_statics(const hywave::Case& c, const hywave::BodySpec& b) {
   using hywave::geometry::clip_below;
   fmt::print("# body '{}': mass {:.6g} kg/m, inertia {:.6g} kg m^2/m about G = ({:.6g}, {:.6g}) m\n",
              b.name, b.mass, b.inertia, b.center_of_gravity.x, b.center_of_gravity.z);
+  for (const std::string& edge : hywave::geometry::hull_edges_on_lattice(b, c.spacing))
+    fmt::print("# warning: body '{}': its edge at {} runs along a row of lattice points (an odd "
+               "multiple of l0/2 = {} m); the fluid sees it l0/2 further out; move it by l0/2\n",
+               b.name, edge, 0.5 * c.spacing);
   if (!c.channel.enabled) return;
   auto displaced = [&](double dz) {  // water mass displaced with the rest hull moved up by dz
     std::vector<hywave::Vec2> h = b.hull;
@@ -94,6 +104,9 @@ int main(int argc, char** argv) {
   run->add_option("--end-time", end_time, "Simulated end time [s], overrides time.end");
   run->add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
   run->add_option("--set", overrides, "Override a case key: key.path=value (repeatable)");
+  bool force = false;
+  run->add_flag("--force", force,
+                "Write into an output folder that holds another case's results or other files");
 
   auto* check = app.add_subcommand("check", "Validate a case and print what the run would be");
   check->add_option("case", case_file, "Case file (YAML)")->required();
@@ -131,8 +144,17 @@ int main(int argc, char** argv) {
                                 : std::filesystem::path(outdir);
     ProgressDisplay progress;
     opt.on_progress = [&](const hywave::Progress& p) { progress(p); };
+    opt.force = force;
+    // Ctrl-C / SIGTERM: the step in progress finishes, the outputs and summary are written whole.
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    opt.stop_requested = [] { return g_stop_signal != 0; };
     const auto result = hywave::run_case(c, opt);
     progress.finish();
+    if (result.interrupted) {
+      std::cerr << "hywave: " << result.message << "\n";
+      return kExitInterrupted;
+    }
     if (!result.completed) {
       std::cerr << "hywave: run failed: " << result.message << "\n"
                 << "hywave: partial results and summary in " << opt.outdir.string() << "\n";

@@ -756,10 +756,14 @@ def validate_floating(r, figdir):
     green_case = "examples/floating_greenwater.yaml"
     B, H, rho_b, x_g = 0.3, 0.15, 500.0, 2.0  # the box of the decay examples
     draft = H * rho_b / 1000.0
-    at_rest = {"spacing": l0, "bodies.0.initial.offset": "[0,0]"}
-    fixed = dict(at_rest, **{"bodies.0.motion": "{sway: fixed, heave: fixed, roll: fixed}",
-                             "time.settle": 1.5, "time.settle_damping": 0.15,
-                             "probes": f"[{{name: p_side, kind: pressure, x: 1.0, z: {-draft}}}]"})
+    # A pressure probe beside the body at the depth of its bottom gives the level that the
+    # fluid's own hydrostatic pressure implies there (the MPS level sits a fraction of l0 off the
+    # particles' nominal z = 0).
+    side_probe = f"[{{name: p_side, kind: pressure, x: 1.0, z: {-draft}}}]"
+    at_rest = {"spacing": l0, "bodies.0.initial.offset": "[0,0]", "probes": side_probe}
+    fixed = {"spacing": l0, "bodies.0.initial.offset": "[0,0]",
+             "bodies.0.motion": "{sway: fixed, heave: fixed, roll: fixed}",
+             "time.settle": 1.5, "time.settle_damping": 0.15, "probes": side_probe}
     jobs = [("equilibrium", heave_case, cfg["eq_end"], at_rest),
             ("fixed", heave_case, cfg["eq_end"], fixed),
             ("heave", heave_case, cfg["decay_end"], {"spacing": l0}),
@@ -792,14 +796,22 @@ def validate_floating(r, figdir):
     d = ok_run("equilibrium")
     if d:
         b = bodies.read_bodies(d)["box"]
+        pr = hywave_io.read_probes(d)
         m = b["t"] >= 1.0
         draft_meas = draft - np.mean(b["z"][m])
         err = draft_meas / draft - 1
+        eta_p = float(np.mean(pr["p_side"][pr["t"] >= 1.0])) / 9810.0 - draft
+        err_local = (draft_meas + eta_p) / draft - 1
         drift = abs(np.mean(b["x"][m]) - x_g)
         roll = float(np.max(np.abs(b["theta"])))
-        rows.append(f"| equilibrium draft of the rho/2 box (mean over t >= 1 s) | {1e3 * draft_meas:.2f} "
-                    f"mm ({100 * err:+.2f} % of H/2 = {1e3 * draft:.1f} mm) | within "
-                    f"{100 * FLOAT_DRAFT_TOL:.0f} % | {pf(abs(err) <= FLOAT_DRAFT_TOL)} |")
+        rows.append(f"| equilibrium draft of the rho/2 box below the nominal level z = 0 (mean over "
+                    f"t >= 1 s) | {1e3 * draft_meas:.2f} mm ({100 * err:+.2f} % of H/2 = "
+                    f"{1e3 * draft:.1f} mm) | within {100 * FLOAT_DRAFT_TOL:.0f} % | "
+                    f"{pf(abs(err) <= FLOAT_DRAFT_TOL)} |")
+        rows.append(f"| the same draft below the level of the fluid's hydrostatic pressure beside "
+                    f"it ({1e3 * eta_p:+.2f} mm) | {1e3 * (draft_meas + eta_p):.2f} mm "
+                    f"({100 * err_local:+.2f} %) | within {100 * FLOAT_DRAFT_TOL:.0f} % | "
+                    f"{pf(abs(err_local) <= FLOAT_DRAFT_TOL)} |")
         rows.append(f"| mean sway drift / largest roll | {1e3 * drift:.2f} mm / "
                     f"{np.degrees(roll):.2f} deg | < 2 l0 / < 3 deg | "
                     f"{pf(drift < 2 * l0 and np.degrees(roll) < 3)} |")

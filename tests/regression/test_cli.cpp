@@ -1,6 +1,8 @@
 // The command-line program end to end: exit codes, messages, and what it writes (or does not).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -155,5 +157,74 @@ TEST(Cli, UnstableRunFailsWithExitThreeAndASummary) {
   const std::string summary = read(out / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("outside the domain"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, RefusesAnotherCasesOutputFolderUnlessForced) {
+  const fs::path dir = temp_dir("force");
+  const std::string a = write_case(dir, "a.yaml", kSmallCase);
+  std::string other = kSmallCase;
+  other.replace(other.find("name: small"), 11, "name: other");
+  const std::string b = write_case(dir, "b.yaml", other);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run("run " + a + " -o " + out.string()).code, 0);
+  const std::string summary = read(out / "summary.json");
+  // Another case into the same folder: refused, nothing overwritten.
+  auto r = run("run " + b + " -o " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("holds the results of case 'small', not 'other'"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(read(out / "summary.json"), summary);
+  // The same case again is a rerun and allowed; --force lets the other one in.
+  EXPECT_EQ(run("run " + a + " -o " + out.string()).code, 0);
+  r = run("run " + b + " -o " + out.string() + " --force");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(read(out / "case.yaml").find("name: \"other\""), std::string::npos);
+  // A folder with unrelated files is refused too.
+  const fs::path foreign = dir / "foreign";
+  write_case(foreign, "notes.txt", "mine\n");
+  r = run("run " + a + " -o " + foreign.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("holds no hywave run"), std::string::npos) << r.output;
+  EXPECT_EQ(read(foreign / "notes.txt"), "mine\n");
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SigtermStopsCleanlyWithAWholeSummary) {
+  const fs::path dir = temp_dir("sigterm");
+  std::string text = kSmallCase;
+  text.replace(text.find("end: 0.05"), 9, "end: 500.0");  // far longer than the test waits
+  const std::string c = write_case(dir, "long.yaml", text);
+  const fs::path out = dir / "out";
+  const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + c + " -o " +
+                          out.string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run is stepping (its first frame exists), then ask it to stop.
+  for (int k = 0; k < 200 && !fs::exists(out / "summary.json") &&
+                  !fs::exists(out / "frames" / "particles_000001.vtu");
+       ++k)
+    usleep(50000);
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read(dir / "log.txt");
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(read(dir / "log.txt").find("interrupted at t = "), std::string::npos);
+  // probes.csv is whole: a header and complete rows of three columns.
+  std::istringstream probes(read(out / "probes.csv"));
+  std::string line;
+  int rows = 0;
+  while (std::getline(probes, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 2) << line;
+    ++rows;
+  }
+  EXPECT_GE(rows, 2);
   fs::remove_all(dir);
 }

@@ -56,6 +56,23 @@ std::vector<Vec2> placed_hull(const BodySpec& b) {
   return h;
 }
 
+std::vector<std::string> hull_edges_on_lattice(const BodySpec& b, double l0) {
+  std::vector<std::string> out;
+  const std::vector<Vec2> h = placed_hull(b);
+  auto on_row = [&](double v) {  // v = (j + 1/2) l0 for an integer j
+    const double f = v / l0 - 0.5;
+    return std::abs(f - std::round(f)) < 1e-6;
+  };
+  for (std::size_t e = 0; e < h.size(); ++e) {
+    const Vec2 p = h[e], q = h[(e + 1) % h.size()];
+    if (std::abs(p.z - q.z) < 1e-12 * l0 && on_row(p.z))
+      out.push_back("z = " + std::to_string(p.z) + " m");
+    if (std::abs(p.x - q.x) < 1e-12 * l0 && on_row(p.x))
+      out.push_back("x = " + std::to_string(p.x) + " m");
+  }
+  return out;
+}
+
 std::vector<FluidBlock> fluid_blocks(const Case& c) {
   if (!c.channel.enabled) return c.fluid_blocks;
   const double lx = c.channel.length;
@@ -180,11 +197,18 @@ ParticleSet generate_particles(const Case& c) {
     bounding_box(wall.points, lo, hi);
     lo -= Vec2{band, band};
     hi += Vec2{band, band};
+    // A body's hull edge may run through a row of lattice points (an edge at an odd multiple
+    // of l0/2): those points then belong to the hull's wall row, and the row one spacing inside
+    // to its dummies, decided with a tolerance so that rounding cannot drop the wall row.
+    const bool body = group >= kBodyGroupBase;
+    const double on_line = body ? 1e-6 * l0 : 1e-9 * l0;
     for_each_lattice_point_in_box(lo, hi, l0, [&](LatticeIndex k) {
       const auto d = distance_to_polyline(wall.points, wall.closed, lattice_point(k, l0));
-      if (d.beyond_end || d.side != solid_side) return;
-      if (d.distance <= 1e-9 * l0 || d.distance >= band - 1e-9 * l0) return;
-      const Kind kind = d.distance < l0 ? Kind::Wall : Kind::Dummy;
+      if (d.beyond_end) return;
+      const bool on = d.distance <= on_line;
+      if (on ? !body : d.side != solid_side) return;
+      if (d.distance >= band - 1e-9 * l0) return;
+      const Kind kind = d.distance < l0 - (body ? on_line : 0.0) ? Kind::Wall : Kind::Dummy;
       auto it = points.find(k);
       if (it == points.end() || it->second == Kind::Fluid ||
           (kind == Kind::Wall && it->second == Kind::Dummy)) {

@@ -8,6 +8,7 @@
 // l0/2 in front of it, the polyline is where the fluid sees its wall.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hywave/io/case.hpp"
@@ -37,6 +38,11 @@ struct SolidOutline {
   std::int32_t group = kFixed;
 };
 std::vector<SolidOutline> solid_outlines(const Case& c);
+
+/// Edges of a body's hull at t = 0 that run along a row or column of lattice points (an odd
+/// multiple of l0/2): the fluid sees such an edge half a spacing further out. Returns a
+/// description of each, empty when none.
+std::vector<std::string> hull_edges_on_lattice(const BodySpec& b, double l0);
 
 /// The fluid blocks of a case: geometry.fluid, or the channel's water above the bottom (or above
 /// the interface in a hybrid run).

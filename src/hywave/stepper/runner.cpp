@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <fstream>
 #include <cmath>
 
 #include "hywave/errors.hpp"
@@ -99,8 +100,35 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
 
 }  // namespace
 
+void check_output_folder(const Case& c, const std::filesystem::path& outdir, bool force) {
+  std::error_code ec;
+  if (force || !std::filesystem::is_directory(outdir, ec) ||
+      std::filesystem::is_empty(outdir, ec))
+    return;
+  std::string previous;  // name of the case whose results the folder holds
+  {
+    std::ifstream in(outdir / "case.yaml");
+    for (std::string line; in && std::getline(in, line);) {
+      if (line.rfind("name: ", 0) != 0) continue;
+      previous = line.substr(6);
+      if (previous.size() >= 2 && previous.front() == '"' && previous.back() == '"')
+        previous = previous.substr(1, previous.size() - 2);
+      break;
+    }
+  }
+  if (!previous.empty() && previous == c.name) return;  // a rerun of the same case
+  throw InputError(outdir.string(), 0, "",
+                   previous.empty()
+                       ? "output folder is not empty and holds no hywave run; use --force to "
+                         "write into it anyway, or choose another folder with -o"
+                       : fmt::format("output folder holds the results of case '{}', not '{}'; use "
+                                     "--force to overwrite them, or choose another folder with -o",
+                                     previous, c.name));
+}
+
 RunResult run_case(const Case& c, const RunOptions& options) {
   if (c.threads > 0) omp_set_num_threads(c.threads);
+  check_output_folder(c, options.outdir, options.force);
   MpsSimulation sim(c);  // may throw InputError before anything is written
   const probes::ProbeSet probe_set(probes::case_probes(c), sim.reference());
 
@@ -232,6 +260,16 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         pr.eta_seconds = sim.time() > 0 ? wall * (t_end - sim.time()) / sim.time() : 0.0;
         pr.output_frame = framed;
         options.on_progress(pr);
+      }
+      if (options.stop_requested && options.stop_requested() && sim.time() < t_end - eps) {
+        if (!framed) write_frame();  // the state reached, whole
+        const std::string msg = fmt::format(
+            "interrupted at t = {:.6g} s (step {}); the outputs up to then are complete in {}",
+            sim.time(), sim.steps(), out.string());
+        write_summary("interrupted", msg);
+        RunResult res{false, msg, out / "summary.json"};
+        res.interrupted = true;
+        return res;
       }
     }
   } catch (const SimulationError& e) {

@@ -24,13 +24,22 @@ struct Progress {
 struct RunOptions {
   std::filesystem::path outdir = "out";
   std::function<void(const Progress&)> on_progress;  ///< called after every step
+  /// Polled after every step; true stops the run cleanly (summary status "interrupted").
+  std::function<bool()> stop_requested;
+  /// Write into an output folder that holds another case's results (or other files).
+  bool force = false;
 };
 
 struct RunResult {
   bool completed = false;
   std::string message;
   std::filesystem::path summary_file;
+  bool interrupted = false;  ///< stopped by stop_requested
 };
+
+/// Refuses (InputError) an output folder that is not empty and does not hold an earlier run of
+/// the same case (its case.yaml names another case, or it has none), unless `force`.
+void check_output_folder(const Case& c, const std::filesystem::path& outdir, bool force);
 
 /// Validated case in, results on disk. The simulation is built before anything is written, so
 /// geometry errors (InputError) leave the output folder untouched; a simulation that fails
