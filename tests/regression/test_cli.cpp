@@ -196,8 +196,8 @@ TEST(Cli, SigtermStopsCleanlyWithAWholeSummary) {
   text.replace(text.find("end: 0.05"), 9, "end: 500.0");  // far longer than the test waits
   const std::string c = write_case(dir, "long.yaml", text);
   const fs::path out = dir / "out";
-  const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + c + " -o " +
-                          out.string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  const std::string cmd = std::string("env OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + c +
+                          " -o " + out.string() + " > " + (dir / "log.txt").string() + " 2>&1";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

@@ -187,6 +187,7 @@ std::string attribute(const std::string& tag, const std::string& name) {
 std::size_t type_size(const std::string& type) {
   if (type == "Float64" || type == "Int64" || type == "UInt64") return 8;
   if (type == "UInt8" || type == "Int8") return 1;
+  if (type == "Int32" || type == "UInt32") return 4;
   ADD_FAILURE() << "unexpected type " << type;
   return 1;
 }
@@ -270,7 +271,7 @@ TEST_F(IoOutputTest, VtuArraysReadBackExactly) {
 
   const VtuFile f = read_vtu(p, n);
   EXPECT_NE(f.header.find("NumberOfPoints=\"5\" NumberOfCells=\"5\""), std::string::npos);
-  EXPECT_EQ(f.arrays.size(), 11u);
+  EXPECT_EQ(f.arrays.size(), 12u);
   const std::map<std::string, std::string> types = {{"TIME", "Float64"},
                                                     {"velocity", "Float64"},
                                                     {"pressure", "Float64"},
@@ -278,6 +279,7 @@ TEST_F(IoOutputTest, VtuArraysReadBackExactly) {
                                                     {"number_density", "Float64"},
                                                     {"free_surface", "UInt8"},
                                                     {"id", "Int64"},
+                                                    {"group", "Int32"},
                                                     {"Points", "Float64"},
                                                     {"connectivity", "Int64"},
                                                     {"offsets", "Int64"},
@@ -298,6 +300,7 @@ TEST_F(IoOutputTest, VtuArraysReadBackExactly) {
   const auto kind = values<std::uint8_t>(f, "kind");
   const auto surf = values<std::uint8_t>(f, "free_surface");
   const auto id = values<std::int64_t>(f, "id");
+  const auto group = values<std::int32_t>(f, "group");
   const auto conn = values<std::int64_t>(f, "connectivity");
   const auto offs = values<std::int64_t>(f, "offsets");
   const auto cell_types = values<std::uint8_t>(f, "types");
@@ -308,6 +311,7 @@ TEST_F(IoOutputTest, VtuArraysReadBackExactly) {
   ASSERT_EQ(kind.size(), n);
   ASSERT_EQ(surf.size(), n);
   ASSERT_EQ(id.size(), n);
+  ASSERT_EQ(group.size(), n);
   ASSERT_EQ(conn.size(), n);
   ASSERT_EQ(offs.size(), n);
   ASSERT_EQ(cell_types.size(), n);
@@ -324,6 +328,7 @@ TEST_F(IoOutputTest, VtuArraysReadBackExactly) {
     EXPECT_EQ(kind[i], static_cast<std::uint8_t>(s.kind[i]));
     EXPECT_EQ(surf[i], s.surface[i]);
     EXPECT_EQ(id[i], s.id[i]);
+    EXPECT_EQ(group[i], s.group[i]);
     EXPECT_EQ(conn[i], static_cast<std::int64_t>(i));
     EXPECT_EQ(offs[i], static_cast<std::int64_t>(i + 1));
     EXPECT_EQ(cell_types[i], 1);  // VTK_VERTEX
@@ -334,7 +339,7 @@ TEST_F(IoOutputTest, VtuOfEmptySetIsWellFormed) {
   const fs::path p = dir_ / "empty.vtu";
   write_vtu(p, ParticleSet{}, 0.0);
   const VtuFile f = read_vtu(p, 0);
-  EXPECT_EQ(f.arrays.size(), 11u);
+  EXPECT_EQ(f.arrays.size(), 12u);
   EXPECT_TRUE(values<double>(f, "Points").empty());
   EXPECT_NE(f.header.find("NumberOfPoints=\"0\""), std::string::npos);
 }

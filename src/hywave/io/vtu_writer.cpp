@@ -61,7 +61,7 @@ void append_xml_attribute_text(std::string& out, std::string_view s) {
 std::string vtu_contents(const ParticleSet& s, double time) {
   const std::size_t n = s.size();
   if (s.id.size() != n || s.kind.size() != n || s.velocity.size() != n || s.pressure.size() != n ||
-      s.number_density.size() != n || s.surface.size() != n) {
+      s.number_density.size() != n || s.surface.size() != n || s.group.size() != n) {
     throw std::invalid_argument("write_vtu: the particle arrays differ in size");
   }
   const std::uint64_t n64 = n;
@@ -76,6 +76,7 @@ std::string vtu_contents(const ParticleSet& s, double time) {
     kDensity,
     kSurface,
     kId,
+    kGroup,
     kPoints,
     kConn,
     kOffsets,
@@ -90,6 +91,7 @@ std::string vtu_contents(const ParticleSet& s, double time) {
       {"number_density", "Float64", 1, 8 * n64},
       {"free_surface", "UInt8", 1, n64},
       {"id", "Int64", 1, 8 * n64},
+      {"group", "Int32", 1, 4 * n64},
       {"Points", "Float64", 3, 24 * n64},
       {"connectivity", "Int64", 1, 8 * n64},
       {"offsets", "Int64", 1, 8 * n64},
@@ -121,7 +123,7 @@ std::string vtu_contents(const ParticleSet& s, double time) {
   out += "    </FieldData>\n";
   fmt::format_to(it, "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
   out += "      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-  for (int k = kVelocity; k <= kId; ++k) array_tag(b[k], "        ");
+  for (int k = kVelocity; k <= kGroup; ++k) array_tag(b[k], "        ");
   out += "      </PointData>\n      <Points>\n";
   array_tag(b[kPoints], "        ");
   out += "      </Points>\n      <Cells>\n";
@@ -159,6 +161,7 @@ std::string vtu_contents(const ParticleSet& s, double time) {
   copy(kDensity, s.number_density.data());
   copy(kSurface, s.surface.data());
   copy(kId, s.id.data());
+  copy(kGroup, s.group.data());
   {
     char* dst = header(kPoints);
     for (std::size_t i = 0; i < n; ++i) {

@@ -13,7 +13,8 @@ namespace hywave::io {
 
 /// The .vtu file's contents for `s` at `time`. Points (x, z, 0) as Float64; one VTK_VERTEX cell
 /// per particle; point data velocity (u, w, 0), pressure, kind (UInt8), number_density,
-/// free_surface (UInt8), id (Int64); field data TIME. Appended raw data, UInt64 block headers,
+/// free_surface (UInt8), id (Int64), group (Int32: -1 fixed walls, 0 the MPS/BEM interface, 1 the
+/// wave maker, 2 + b body b of the case; geometry/lattice.hpp); field data TIME. Appended raw data, UInt64 block headers,
 /// little endian. Throws std::invalid_argument when the arrays of `s` differ in size.
 std::string vtu_contents(const ParticleSet& s, double time);
 
