@@ -12,6 +12,7 @@
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/stepper/runner.hpp"
+#include "hywave/wavemakers/wave_checks.hpp"
 
 namespace {
 
@@ -123,6 +124,8 @@ int main(int argc, char** argv) {
       fmt::print("# estimated wall time: {} on {} thread(s)\n", human_seconds(e.estimated_seconds),
                  omp_get_max_threads());
       for (const hywave::BodySpec& b : c.bodies) print_body_statics(c, b);
+      for (const std::string& w : hywave::wavemakers::wave_warnings(c))
+        fmt::print("# warning: {}\n", w);
       return 0;
     }
 

@@ -10,7 +10,12 @@ atan2(b, a) grows along the tank as k x; its slope over the gauges gives k and t
 With --standing, the period of the standing-wave mode a sloshing case starts from
 (geometry.channel.standing_wave), from the mode's amplitude in the gauge records.
 
-Usage: waves.py OUTDIR [--json] [--standing]
+With --reflection X1,X2, the incident and reflected wave amplitudes and the reflection coefficient
+at the gauges nearest x = X1 and X2 by the two-gauge method of Goda & Suzuki (1976), over the
+window --window T0,T1 (default: from when the wave reflected at the far wall has passed both
+gauges, plus one period, to the end of the record).
+
+Usage: waves.py OUTDIR [--json] [--standing] [--reflection X1,X2 [--window T0,T1]]
 """
 import json
 import math
@@ -65,6 +70,71 @@ def stokes3_wavelength(period, depth, height, g=9.81):
         else:
             lo = mid
     return 2 * math.pi / (0.5 * (lo + hi))
+
+
+def harmonic(t, eta, omega):
+    """Least-squares a0 + A cos(wt) + B sin(wt) fitted to eta(t); returns (A, B)."""
+    M = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
+    coef, *_ = np.linalg.lstsq(M, eta, rcond=None)
+    return coef[1], coef[2]
+
+
+def goda_suzuki(t, eta1, eta2, period, dx, depth, g=9.81):
+    """Incident and reflected amplitudes of a regular wave from two gauges dx apart (gauge 2 at
+    x1 + dx, the incident wave travelling towards +x): Goda & Suzuki (1976), "Estimation of
+    incident and reflected waves in random wave experiments", Proc. 15th ICCE, eq. (5)-(6), at
+    the single frequency of the wave maker. With eta_j = A_j cos(wt) + B_j sin(wt) (least
+    squares over the record) and the linear wavenumber k,
+        a_I = sqrt((A2 - A1 cos kdx - B1 sin kdx)^2 + (B2 + A1 sin kdx - B1 cos kdx)^2) / (2 |sin kdx|)
+        a_R = sqrt((A2 - A1 cos kdx + B1 sin kdx)^2 + (B2 - A1 sin kdx - B1 cos kdx)^2) / (2 |sin kdx|)
+    (complex amplitudes Z_j = A_j + i B_j of e^{-iwt}: Z1 = I + R, Z2 = I e^{ikdx} + R e^{-ikdx}).
+    Goda & Suzuki advise 0.05 < dx/L < 0.45, away from the singular dx = n L/2; the result holds
+    a "spacing_ok" flag for it. Returns a dict: incident, reflected [m], kr [-], k, dx_over_L."""
+    omega = 2 * math.pi / period
+    k = dispersion(period, depth, g)["k"]
+    a1, b1 = harmonic(np.asarray(t), np.asarray(eta1), omega)
+    a2, b2 = harmonic(np.asarray(t), np.asarray(eta2), omega)
+    c, s = math.cos(k * dx), math.sin(k * dx)
+    den = 2 * abs(s)
+    ai = math.hypot(a2 - a1 * c - b1 * s, b2 + a1 * s - b1 * c) / den
+    ar = math.hypot(a2 - a1 * c + b1 * s, b2 - a1 * s - b1 * c) / den
+    ratio = (dx * k / (2 * math.pi)) % 0.5
+    return {"incident": ai, "reflected": ar, "kr": ar / ai if ai > 0 else float("nan"),
+            "k": k, "dx_over_L": dx * k / (2 * math.pi), "spacing_ok": 0.05 < ratio < 0.45}
+
+
+def reflection(outdir, x1, x2, window=None):
+    """goda_suzuki() at the gauges of OUTDIR nearest x1 and x2, period, depth and tank from its
+    case.yaml. Default window: from when the wave reflected at the right wall has passed the
+    farther-back gauge (ramp + (2 length - x)/c_g) plus one period, to the end of the record."""
+    with open(os.path.join(outdir, "case.yaml")) as f:
+        case = yaml.safe_load(f)
+    wm = case["wavemaker"]
+    ch = case["geometry"]["channel"]
+    period, depth, length = float(wm["period"]), float(ch["depth"]), float(ch["length"])
+    g = float(case.get("gravity", 9.81))
+    pr = hywave_io.read_probes(outdir)
+    cols = gauge_columns(pr)
+    if len(cols) < 2:
+        raise SystemExit("waves.py: --reflection needs a gauge array (gauges: in the case)")
+    (xa, na) = min(cols, key=lambda c: abs(c[0] - x1))
+    (xb, nb) = min(cols, key=lambda c: abs(c[0] - x2))
+    if xa == xb:
+        raise SystemExit("waves.py: the two gauges nearest X1 and X2 are the same gauge")
+    if xb < xa:
+        (xa, na), (xb, nb) = (xb, nb), (xa, na)
+    t = pr["t"]
+    if window is None:
+        cg = dispersion(period, depth, g)["cg"]
+        t0 = float(wm.get("ramp_periods", 2.0)) * period + (2 * length - xa) / cg + period
+        window = (t0, t[-1])
+    m = (t >= window[0]) & (t <= window[1]) & np.isfinite(pr[na]) & np.isfinite(pr[nb])
+    if m.sum() < 20 or window[1] - window[0] < 2 * period:
+        raise SystemExit(f"waves.py: the window [{window[0]:.2f}, {window[1]:.2f}] s holds less "
+                         f"than two periods of record (ends at {t[-1]:.2f} s); give --window")
+    res = goda_suzuki(t[m], pr[na][m], pr[nb][m], period, xb - xa, depth, g)
+    res.update({"x1": xa, "x2": xb, "window": [float(window[0]), float(window[1])]})
+    return res
 
 
 def gauge_columns(probes):
@@ -172,6 +242,21 @@ def main(argv):
     if len(argv) < 2:
         print(__doc__)
         return 2
+    if "--reflection" in argv:
+        x1, x2 = (float(v) for v in argv[argv.index("--reflection") + 1].split(","))
+        window = None
+        if "--window" in argv:
+            window = tuple(float(v) for v in argv[argv.index("--window") + 1].split(","))
+        r = reflection(argv[1], x1, x2, window)
+        if "--json" in argv:
+            print(json.dumps(r, indent=2))
+            return 0
+        print(f"Goda & Suzuki at x = {r['x1']:.3f} and {r['x2']:.3f} m (dx/L = {r['dx_over_L']:.3f}"
+              f"{'' if r['spacing_ok'] else ', outside 0.05-0.45: unreliable'}), window "
+              f"[{r['window'][0]:.2f}, {r['window'][1]:.2f}] s: incident H = "
+              f"{2e3 * r['incident']:.2f} mm, reflected H = {2e3 * r['reflected']:.2f} mm, "
+              f"Kr = {r['kr']:.3f}")
+        return 0
     if "--standing" in argv:
         r = standing_wave_run(argv[1])
         print(f"standing wave mode {r['mode']}: period {r['period']:.4f} s, linear theory "

@@ -19,3 +19,11 @@ endfunction()
 hywave_test_tier(unit 120)
 hywave_test_tier(verification 900)
 hywave_test_tier(regression 900)
+
+# The analysis scripts' own tests (system Python with numpy, as the scripts use).
+find_program(HYWAVE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(HYWAVE_SYSTEM_PYTHON)
+  add_test(NAME Scripts.WavesGodaSuzuki
+           COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_waves.py)
+  set_tests_properties(Scripts.WavesGodaSuzuki PROPERTIES LABELS unit TIMEOUT 60)
+endif()

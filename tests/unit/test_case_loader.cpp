@@ -476,7 +476,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 130u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 136u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
@@ -496,8 +496,16 @@ TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {
       "     initial: {offset: [0, 0.01]},\n"
       "     moorings: [{attachment: [0.9, 0], anchor: [0.5, 0], stiffness: 1}]}\n"
       "  - {rectangle: {x: [1.4, 1.6], z: [-0.05, 0.05]}, mass: 10}\n";
+  // ... and a flap with an absorbing zone covers the paddle's and the absorber's keys.
+  const std::string flap =
+      "spacing: 0.01\n"
+      "time: {end: 1.0}\n"
+      "geometry: {channel: {length: 5.0, depth: 0.3}}\n"
+      "wavemaker: {type: flap, period: 1.0, height: 0.02, hinge_depth: 0.2}\n"
+      "absorber: {}\n";
   const std::string yaml = resolved_case_yaml(load(kValid)) +
-                           resolved_case_yaml(load_case_from_string(channel, "channel.yaml"));
+                           resolved_case_yaml(load_case_from_string(channel, "channel.yaml")) +
+                           resolved_case_yaml(load_case_from_string(flap, "flap.yaml"));
   for (const std::string& key : known_case_keys()) {
     const std::string leaf = key.substr(key.find_last_of(".]") + 1);
     if (leaf == "polygon" || leaf == "rectangle") continue;  // one of the two per block

@@ -179,6 +179,10 @@ HybridInterface::HybridInterface(const Case& c)
   dphi_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nn));
   bem_->solve(phi_eigen_);
   if (implicit_) bem_->interface_flux_operator();  // built once, with the factorization
+  q_walls_ = Eigen::VectorXd::Zero(bem_->n_walls());
+  left_slots_ = bem_->wall_slots(bem::Tag::LeftWall);
+  slot_points_ = bem_->wall_slot_points();
+  if (c.absorber.enabled) absorber_.emplace(c);
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
   damp_ = c.interface.short_wave_damping;
@@ -297,7 +301,10 @@ void HybridInterface::solve_velocities(double dt) {
         high_pass_.seen(k, phi_[k] + dt * high_pass_.rate(k, nodal_[k]));
   exchange_s_ += seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  bem_->solve(phi_eigen_);  // back-substitution only
+  if (wall_flux_)
+    bem_->solve(phi_eigen_, q_walls_);  // back-substitution only
+  else
+    bem_->solve(phi_eigen_);
   solve_s_ += seconds_since(t1);
   group_velocities(bem_->interface_u(), bem_->interface_w(), group_v_);
 }
@@ -307,7 +314,13 @@ void HybridInterface::commit_potential(double dt) {
   const std::size_t nn = node_x_.size();
   for (std::size_t k = 0; k < nn; ++k) phi_[k] += dt * high_pass_.rate(k, nodal_[k]);
   if (damp_) damp_short_waves(phi_, damp_work_);
+  if (absorber_) absorber_->damp(node_x_, phi_, dt);  // the lower region's part of the beach
   high_pass_.update(nodal_, phi_, dt);
+}
+
+void HybridInterface::prescribe_left_wall(const wavemakers::WaveMaker& wm, double t) {
+  for (int slot : left_slots_) q_walls_[slot] = -wm.face_velocity(slot_points_[slot].z, t);
+  wall_flux_ = true;
 }
 
 void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,

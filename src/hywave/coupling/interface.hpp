@@ -66,6 +66,7 @@
 #pragma once
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -75,6 +76,8 @@
 #include "hywave/neighbors/neighbor_list.hpp"
 #include "hywave/particles/particle_set.hpp"
 #include "hywave/pressure/ppe.hpp"
+#include "hywave/wavemakers/absorber.hpp"
+#include "hywave/wavemakers/wave_maker.hpp"
 
 namespace hywave::coupling {
 
@@ -129,6 +132,12 @@ class HybridInterface {
   explicit HybridInterface(const Case& c);
 
   bool implicit() const { return implicit_; }
+
+  /// A piston or flap reaches into the lower region: its left wall (outward normal -x) gets the
+  /// flux q = dphi/dn = -u(z, t) of the paddle's face velocity at time t [s], in the linear sense
+  /// (the mesh stays at x = 0; only the right-hand side changes, the factorization is kept).
+  /// Holds for the following solves until called again.
+  void prescribe_left_wall(const wavemakers::WaveMaker& wm, double t);
 
   /// Before the pressure solve; moves the group (the caller must not). Explicit: Phi advances
   /// with the present pressure, the group gets the new velocity and moves with it. Implicit: the
@@ -185,6 +194,11 @@ class HybridInterface {
   int width_;
   double z_bem_;
   std::unique_ptr<bem::LowerRegionSolver> bem_;
+  Eigen::VectorXd q_walls_;                  ///< prescribed wall fluxes [m/s] (prescribe_left_wall)
+  std::vector<int> left_slots_;              ///< their slots on the left wall
+  std::vector<Vec2> slot_points_;            ///< point of each wall slot [m]
+  bool wall_flux_ = false;                   ///< q_walls_ is not all zero
+  std::optional<wavemakers::Absorber> absorber_;  ///< damps phi in the absorbing zone
   std::vector<double> node_x_, phi_;
   Eigen::VectorXd phi_eigen_;
   double solve_s_ = 0.0, exchange_s_ = 0.0;

@@ -81,7 +81,9 @@ std::vector<FluidBlock> fluid_blocks(const Case& c) {
 std::vector<SolidOutline> solid_outlines(const Case& c) {
   std::vector<SolidOutline> out;
   for (const WallSpec& w : c.walls) out.push_back({w, kFixed});
-  if (c.channel.enabled) {
+  const WaveMakerSpec& m = c.wavemaker;
+  const bool paddle = c.channel.enabled && m.enabled && m.type != "plunger";
+  if (c.channel.enabled && !paddle) {
     const double lx = c.channel.length, top = c.channel.wall_height;
     const int layers = default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
     const double band = layers * c.spacing;
@@ -105,8 +107,47 @@ std::vector<SolidOutline> solid_outlines(const Case& c) {
       out.push_back({w, kFixed});
     }
   }
-  if (c.wavemaker.enabled) {
-    const WaveMakerSpec& m = c.wavemaker;
+  if (paddle) {
+    // A piston or flap: the left wall down to its hinge (the bottom for a piston) is the paddle;
+    // below a flap's hinge it stays fixed. The floor under the paddle (the bottom, or in a hybrid
+    // run the interface row) reaches behind it by its travel there plus the wall layers, so that
+    // the fluid it uncovers always has a floor and the paddle's lowest particles slide on one.
+    const double lx = c.channel.length, top = c.channel.wall_height;
+    const int layers = default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
+    const double band = layers * c.spacing;
+    const double l = m.hinge_depth;
+    const double floor = c.hybrid ? c.interface.depth : c.channel.depth;
+    const double paddle_low = std::min(l, floor);
+    WallSpec w;
+    w.solid_side = "right";
+    w.points = {{0.0, top}, {0.0, -paddle_low}};
+    out.push_back({w, kWaveMakerGroup});
+    const double travel = m.type == "piston" ? 0.5 * m.stroke
+                          : l > floor        ? 0.5 * m.stroke * (l - floor) / l
+                                             : 0.0;
+    const double behind = -(travel + band + c.spacing);
+    if (c.hybrid) {
+      const double low = -c.interface.depth - band;
+      if (l < floor) {
+        w.points = {{0.0, -l}, {0.0, low}};
+        out.push_back({w, kFixed});
+      }
+      w.solid_side = "left";
+      w.points = {{lx, top}, {lx, low}};
+      out.push_back({w, kFixed});
+      w.solid_side = "right";
+      w.points = {{l < floor ? 0.0 : behind, -c.interface.depth}, {lx, -c.interface.depth}};
+      out.push_back({w, kInterfaceGroup});
+    } else {
+      const double h = c.channel.depth;
+      if (l < h)
+        w.points = {{0.0, -l}, {0.0, -h}, {lx, -h}, {lx, top}};
+      else
+        w.points = {{behind, -h}, {lx, -h}, {lx, top}};
+      out.push_back({w, kFixed});
+    }
+  }
+  if (m.enabled && m.type == "plunger") {
     WallSpec w;
     w.closed = true;
     w.solid_side = "right";  // clockwise triangle: the wedge's inside is on the right

@@ -130,17 +130,38 @@ struct InterfaceSpec {
   std::string mean_flow_filter = "auto";
 };
 
-/// Triangular plunger wave maker at the left end, oscillating vertically (seed paper, Fig. 4):
-/// z(t) = amplitude r(t) sin(2 pi t / period), r rising smoothly from 0 to 1 over ramp_periods.
+/// Wave maker at the left end of the channel, r(t) rising smoothly from 0 to 1 over ramp_periods:
+///  * plunger: a triangular wedge oscillating vertically (seed paper, Fig. 4),
+///    z(t) = amplitude r(t) sin(2 pi t / period);
+///  * piston / flap: a vertical paddle (the channel's left wall) moving horizontally, displacement
+///    at the calm level X(t) = (stroke/2) r(t) sin(2 pi t / period); the flap turns about a hinge
+///    at depth hinge_depth (wavemakers/paddle.hpp). Full depth: in a hybrid run the paddle's part
+///    below the interface is the lower region's left-wall velocity.
 struct WaveMakerSpec {
   bool enabled = false;
-  std::string type = "plunger";
+  std::string type = "plunger";  ///< "plunger", "piston" or "flap"
   double period = 1.0;        ///< T [s]
-  double amplitude = 0.025;   ///< A [m]
+  double amplitude = 0.025;   ///< plunger: A [m]
   double ramp_periods = 2.0;  ///< length of the cosine ramp r(t) [periods]
-  double draft = 0.1;         ///< depth of the wedge's apex below the calm level at rest [m]
-  double width = 0.2;         ///< horizontal width of the wedge at its top face [m]
-  double top = 0.1;           ///< z of the wedge's top face at rest [m]
+  double draft = 0.1;         ///< plunger: depth of the wedge's apex below the calm level [m]
+  double width = 0.2;         ///< plunger: horizontal width of the wedge at its top face [m]
+  double top = 0.1;           ///< plunger: z of the wedge's top face at rest [m]
+  /// piston / flap: S, the paddle's stroke (peak to peak) at the calm level [m]; given, or
+  /// resolved by the loader from `height` with the Biesel transfer function
+  double stroke = 0.0;
+  /// piston / flap: target wave height H the stroke was resolved from (0: stroke given) [m]
+  double height = 0.0;
+  /// flap: depth l of the hinge below the calm level [m] (resolved: the channel depth when absent)
+  double hinge_depth = 0.0;
+};
+
+/// Wave-absorbing zone at the far (right) end of the channel, x0 = length - absorber.length to
+/// the wall: a sponge layer du/dt = -c(x) u on the fluid particles (and on the interface
+/// potential in a hybrid run), c(x) = strength ((x - x0) / length)^2 (wavemakers/absorber.hpp).
+struct AbsorberSpec {
+  bool enabled = false;
+  double length = 0.0;    ///< L [m] (resolved: 1.5 wavelengths of the wave maker's period)
+  double strength = 0.0;  ///< c at the wall [1/s] (resolved: 2 omega of the wave maker)
 };
 
 /// How one degree of freedom of a rigid body moves: "free" (integrated from the loads), "fixed"
@@ -216,6 +237,7 @@ struct Case {
   bool hybrid = false;  ///< MPS above z = -interface.depth, BEM below (needs a channel)
   InterfaceSpec interface;
   WaveMakerSpec wavemaker;
+  AbsorberSpec absorber;
   std::vector<BodySpec> bodies;
   std::vector<ProbeSpec> probes;
   GaugeArraySpec gauges;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <new>
+#include <numbers>
 #include <sstream>
 
 #include "hywave/errors.hpp"
@@ -19,6 +20,7 @@
 #include "hywave/geometry/polygon.hpp"
 #include "hywave/io/schema_reader.hpp"
 #include "hywave/pressure/solver.hpp"
+#include "hywave/wavemakers/linear_theory.hpp"
 
 namespace hywave {
 
@@ -243,7 +245,7 @@ ProbeSpec read_probe(MapReader& r) {
 }
 
 const std::vector<std::string> kSmoothings{"binomial", "savitzky_golay", "running_average", "none"};
-const std::vector<std::string> kWaveMakerTypes{"plunger"};
+const std::vector<std::string> kWaveMakerTypes{"plunger", "piston", "flap"};
 
 void read_channel(MapReader& r, ChannelSpec& ch) {
   ch.enabled = true;
@@ -279,16 +281,88 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
     r.fail("smoothing_width", "a quadratic Savitzky-Golay window needs at least 5 nodes (or 1)");
 }
 
-void read_wavemaker(MapReader& r, WaveMakerSpec& w) {
+void read_wavemaker(MapReader& r, const Case& c, WaveMakerSpec& w) {
   w.enabled = true;
   w.type = r.choice("type", w.type, kWaveMakerTypes);
   w.period = r.required_number("period", greater_than(0.0));
-  w.amplitude = r.required_number("amplitude", at_least(0.0));
+  const std::optional<double> amplitude = r.optional_number("amplitude", at_least(0.0));
   w.ramp_periods = r.number("ramp_periods", w.ramp_periods, at_least(0.0));
-  w.draft = r.number("draft", w.draft, greater_than(0.0));
-  w.width = r.number("width", w.width, greater_than(0.0));
-  w.top = r.number("top", w.top, greater_than(0.0));
+  const std::optional<double> draft = r.optional_number("draft", greater_than(0.0));
+  const std::optional<double> width = r.optional_number("width", greater_than(0.0));
+  const std::optional<double> top = r.optional_number("top", greater_than(0.0));
+  const std::optional<double> stroke = r.optional_number("stroke", greater_than(0.0));
+  const std::optional<double> height = r.optional_number("height", greater_than(0.0));
+  const std::optional<double> hinge = r.optional_number("hinge_depth", greater_than(0.0));
   r.finish();
+  if (r.dry_run()) return;
+  const bool plunger = w.type == "plunger";
+  const auto only_for = [&](const char* key, bool present, bool allowed, const char* types) {
+    if (present && !allowed)
+      r.fail(key, fmt::format("not used by wavemaker.type {} (only by {})", w.type, types));
+  };
+  only_for("amplitude", amplitude.has_value(), plunger, "plunger");
+  only_for("draft", draft.has_value(), plunger, "plunger");
+  only_for("width", width.has_value(), plunger, "plunger");
+  only_for("top", top.has_value(), plunger, "plunger");
+  only_for("stroke", stroke.has_value(), !plunger, "piston and flap");
+  only_for("height", height.has_value(), !plunger, "piston and flap");
+  only_for("hinge_depth", hinge.has_value(), w.type == "flap", "flap");
+  if (plunger) {
+    if (!amplitude) r.fail_missing("amplitude");
+    w.amplitude = *amplitude;
+    w.draft = draft.value_or(w.draft);
+    w.width = width.value_or(w.width);
+    w.top = top.value_or(w.top);
+    return;
+  }
+  if (!c.channel.enabled) r.fail("type", "a piston or flap wave maker needs geometry.channel");
+  if (stroke && height) r.fail("height", "give either 'stroke' or 'height', not both");
+  if (!stroke && !height) r.fail("", "required key missing: give 'stroke' or 'height'");
+  const double h = c.channel.depth;
+  w.hinge_depth = w.type == "flap" ? hinge.value_or(h) : h;
+  if (w.hinge_depth > h * (1.0 + 1e-12))
+    r.fail("hinge_depth", fmt::format("the hinge ({} m below the calm level) lies below the "
+                                      "bottom (geometry.channel.depth = {} m)",
+                                      format_number(w.hinge_depth), format_number(h)));
+  const double kh =
+      wavemakers::wavenumber(2.0 * std::numbers::pi / w.period, h, c.gravity) * h;
+  const double ratio = w.type == "flap"
+                           ? wavemakers::flap_height_to_stroke(kh, w.hinge_depth / h)
+                           : wavemakers::piston_height_to_stroke(kh);
+  w.height = height.value_or(0.0);
+  w.stroke = stroke ? *stroke : *height / ratio;  // Biesel (wavemakers/linear_theory.hpp)
+  // The paddle's largest excursion, at the top of the end wall.
+  const double reach = 0.5 * w.stroke *
+                       (w.type == "flap" ? (c.channel.wall_height + w.hinge_depth) / w.hinge_depth
+                                         : 1.0);
+  if (reach >= 0.25 * c.channel.length)
+    r.fail(stroke ? "stroke" : "height",
+           fmt::format("the paddle would travel {:.4g} m from its rest position, more than a "
+                       "quarter of the channel (stroke {:.4g} m)",
+                       reach, w.stroke));
+}
+
+void read_absorber(MapReader& r, const Case& c, AbsorberSpec& a) {
+  a.enabled = true;
+  const std::optional<double> length = r.optional_number("length", greater_than(0.0));
+  const std::optional<double> strength = r.optional_number("strength", greater_than(0.0));
+  r.finish();
+  if (r.dry_run()) return;
+  if (!c.channel.enabled) r.fail("", "an absorber needs geometry.channel (it sits at its right end)");
+  if (!c.wavemaker.enabled && !(length && strength))
+    r.fail(length ? "strength" : "length",
+           "without a wave maker there is no period to take the defaults from: give "
+           "absorber.length and absorber.strength");
+  const double omega = c.wavemaker.enabled ? 2.0 * std::numbers::pi / c.wavemaker.period : 0.0;
+  a.length = length ? *length
+                    : 1.5 * wavemakers::wavelength(c.wavemaker.period, c.channel.depth, c.gravity);
+  a.strength = strength.value_or(2.0 * omega);
+  if (a.length > 0.5 * c.channel.length)
+    r.fail(length ? "length" : "",
+           fmt::format("the absorbing zone ({:.4g} m{}) is longer than half the channel "
+                       "({:.4g} m); give a shorter absorber.length or a longer channel",
+                       a.length, length ? "" : ", the default 1.5 wavelengths",
+                       0.5 * c.channel.length));
 }
 
 const std::vector<std::string> kDofModes{"free", "fixed", "forced"};
@@ -431,10 +505,15 @@ void check_body(MapReader& r, const Case& c, std::size_t index) {
       r.fail("hull", fmt::format("the body reaches down to z = {:.4g} m, within two spacings of "
                                  "the {} at z = {:.4g} m",
                                  lo.z, c.hybrid ? "MPS/BEM interface" : "bottom", floor));
-    if (c.wavemaker.enabled && lo.x < c.wavemaker.width + gap)
+    const WaveMakerSpec& m = c.wavemaker;
+    const double reach =
+        m.type == "plunger" ? m.width
+        : m.type == "flap"  ? 0.5 * m.stroke * (c.channel.wall_height + m.hinge_depth) / m.hinge_depth
+                            : 0.5 * m.stroke;
+    if (c.wavemaker.enabled && lo.x < reach + gap)
       r.fail("hull", fmt::format("the body (from x = {:.4g} m) overlaps the wave maker's reach "
                                  "(to x = {:.4g} m)",
-                                 lo.x, c.wavemaker.width + gap));
+                                 lo.x, reach + gap));
   }
   for (std::size_t j = 0; j < index; ++j) {
     if (c.bodies[j].name == b.name)
@@ -502,13 +581,14 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                             "at most half the depth of the particle region ({} m)",
                             format_number(c.channel.standing_amplitude), format_number(bottom)));
   }
-  if (auto r = root.map("wavemaker")) read_wavemaker(*r, c.wavemaker);
+  if (auto r = root.map("wavemaker")) read_wavemaker(*r, c, c.wavemaker);
+  if (auto r = root.map("absorber")) read_absorber(*r, c, c.absorber);
   if (!root.dry_run() && c.hybrid && c.interface.mean_flow_filter == "periodic" &&
       !c.wavemaker.enabled)
     root.fail("interface",
               "interface.mean_flow_filter periodic averages over the wave maker's "
               "period, and this case has no wave maker; use exponential");
-  if (!root.dry_run() && c.wavemaker.enabled) {
+  if (!root.dry_run() && c.wavemaker.enabled && c.wavemaker.type == "plunger") {
     if (!c.channel.enabled) root.fail("wavemaker", "a wave maker needs geometry.channel");
     const double deepest = c.wavemaker.draft + c.wavemaker.amplitude;
     const double floor = c.hybrid ? c.interface.depth : c.channel.depth;
@@ -804,13 +884,29 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::EndMap;
   if (c.wavemaker.enabled) {
     out << YAML::Key << "wavemaker" << YAML::Value << YAML::BeginMap;
-    emit_name(out, "type", c.wavemaker.type);
-    emit_number(out, "period", c.wavemaker.period);
-    emit_number(out, "amplitude", c.wavemaker.amplitude);
-    emit_number(out, "ramp_periods", c.wavemaker.ramp_periods);
-    emit_number(out, "draft", c.wavemaker.draft);
-    emit_number(out, "width", c.wavemaker.width);
-    emit_number(out, "top", c.wavemaker.top);
+    const WaveMakerSpec& m = c.wavemaker;
+    emit_name(out, "type", m.type);
+    emit_number(out, "period", m.period);
+    if (m.type == "plunger") {
+      emit_number(out, "amplitude", m.amplitude);
+      emit_number(out, "ramp_periods", m.ramp_periods);
+      emit_number(out, "draft", m.draft);
+      emit_number(out, "width", m.width);
+      emit_number(out, "top", m.top);
+    } else {
+      emit_number(out, "ramp_periods", m.ramp_periods);
+      emit_number(out, "stroke", m.stroke);
+      if (m.height > 0.0)
+        out << YAML::Comment(fmt::format("from height {} m (Biesel transfer function)",
+                                         format_number(m.height)));
+      if (m.type == "flap") emit_number(out, "hinge_depth", m.hinge_depth);
+    }
+    out << YAML::EndMap;
+  }
+  if (c.absorber.enabled) {
+    out << YAML::Key << "absorber" << YAML::Value << YAML::BeginMap;
+    emit_number(out, "length", c.absorber.length);
+    emit_number(out, "strength", c.absorber.strength);
     out << YAML::EndMap;
   }
   if (!c.bodies.empty()) {

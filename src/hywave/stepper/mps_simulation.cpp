@@ -36,8 +36,9 @@ MpsSimulation::MpsSimulation(const Case& c)
                                               .amg_min_rows = c.pressure.amg_min_rows,
                                               .amg_reuse = c.pressure.amg_reuse})) {
   n_fluid_initial_ = particles_.count(Kind::Fluid);
+  if (c.wavemaker.enabled) wave_maker_ = wavemakers::make_wave_maker(c.wavemaker);
+  if (c.absorber.enabled) absorber_ = std::make_unique<wavemakers::Absorber>(c);
   if (c.hybrid) interface_ = std::make_unique<coupling::HybridInterface>(c);
-  if (c.wavemaker.enabled) plunger_ = std::make_unique<wavemakers::PlungerMotion>(c.wavemaker);
   for (std::size_t b = 0; b < c.bodies.size(); ++b) {
     bodies_.emplace_back(c.bodies[b], geometry::kBodyGroupBase + static_cast<std::int32_t>(b),
                          c.fluid.density, c.spacing);
@@ -95,15 +96,14 @@ void MpsSimulation::refresh_neighbors() {
 void MpsSimulation::move_solids(double dt) {
   ParticleSet& s = particles_;
   const std::size_t n = s.size();
-  const double w_plunger =
-      plunger_ ? (plunger_->displacement(time_ + dt) - plunger_->displacement(time_)) / dt : 0.0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] == Kind::Fluid || s.group[i] == geometry::kFixed ||
         s.group[i] == geometry::kInterfaceGroup || s.group[i] >= geometry::kBodyGroupBase)
       continue;
     const Vec2 old = s.velocity[i];
-    if (s.group[i] == geometry::kWaveMakerGroup) s.velocity[i] = {0.0, w_plunger};
+    if (s.group[i] == geometry::kWaveMakerGroup)
+      s.velocity[i] = wave_maker_->step_velocity(s.position[i], time_, dt);
     // A prescribed wall's acceleration enters the pressure its dummies show to the fluid
     // (ppe.hpp).
     s.acceleration[i] = (s.velocity[i] - old) / dt;
@@ -112,7 +112,12 @@ void MpsSimulation::move_solids(double dt) {
   if (!settling_)
     for (bodies::RigidBody& b : bodies_) b.move(time_ + dt, dt, s);  // rigid, with its velocity
   // The interface row moves with the lower region (seed eq. 4, Fig. 3; coupling/interface.hpp).
-  if (interface_ && !settling_) interface_->begin_step(s, dt, gravity_);
+  if (interface_ && !settling_) {
+    // A paddle's face below the interface: the lower region's left-wall flux at t + dt.
+    if (wave_maker_ && wave_maker_->has_face())
+      interface_->prescribe_left_wall(*wave_maker_, time_ + dt);
+    interface_->begin_step(s, dt, gravity_);
+  }
 }
 
 namespace {
@@ -265,6 +270,7 @@ StepReport MpsSimulation::advance(double dt) {
       mps::particle_shifting(s, neighbors_, ref_, c.mps.shifting_coefficient, 0.1 * c.spacing,
                              scratch_vec_, shift_vec_, shift_du_);
   }
+  if (absorber_ && !settling_) absorber_->damp(s, dt);  // sponge layer at the far end
   if (!settling_) {
     time_ += dt;
     ++steps_;

@@ -13,7 +13,8 @@
 #include "hywave/particles/particle_set.hpp"
 #include "hywave/pressure/ppe.hpp"
 #include "hywave/pressure/solver.hpp"
-#include "hywave/wavemakers/plunger.hpp"
+#include "hywave/wavemakers/absorber.hpp"
+#include "hywave/wavemakers/wave_maker.hpp"
 
 namespace hywave {
 
@@ -85,7 +86,8 @@ class MpsSimulation {
   std::unique_ptr<pressure::PressureSolver> solver_;
   pressure::PpeSystem ppe_;
   std::unique_ptr<coupling::HybridInterface> interface_;
-  std::unique_ptr<wavemakers::PlungerMotion> plunger_;
+  std::unique_ptr<wavemakers::WaveMaker> wave_maker_;
+  std::unique_ptr<wavemakers::Absorber> absorber_;  ///< absorber section; null without
   std::vector<bodies::RigidBody> bodies_;
   PhaseTimes times_;
   LimitParameters domain_;

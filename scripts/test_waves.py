@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""Tests of scripts/waves.py on synthetic records (run by ctest -L unit)."""
+import math
+import os
+import sys
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import waves  # noqa: E402
+
+
+class GodaSuzuki(unittest.TestCase):
+    def synthetic(self, a_i, a_r, dx, period=1.3, depth=0.4, phase_r=0.7, noise=0.0):
+        k = waves.dispersion(period, depth)["k"]
+        w = 2 * math.pi / period
+        t = np.arange(0.0, 20 * period, 0.01)
+        x1, x2 = 2.0, 2.0 + dx
+
+        def eta(x):
+            return (a_i * np.cos(k * x - w * t + 0.3) + a_r * np.cos(k * x + w * t + phase_r)
+                    + 0.002 + noise * np.sin(5.3 * w * t + x))
+        return t, eta(x1), eta(x2), period, depth
+
+    def test_recovers_incident_and_reflected_amplitudes(self):
+        for a_i, a_r, dx, ph in [(0.02, 0.004, 0.3, 0.7), (0.015, 0.0, 0.5, 0.0),
+                                 (0.01, 0.009, 0.2, 2.5), (0.03, 0.0015, 0.7, -1.2)]:
+            t, e1, e2, period, depth = self.synthetic(a_i, a_r, dx, phase_r=ph)
+            r = waves.goda_suzuki(t, e1, e2, period, dx, depth)
+            self.assertTrue(r["spacing_ok"], r)
+            self.assertAlmostEqual(r["incident"] / a_i, 1.0, delta=0.01)
+            self.assertLess(abs(r["reflected"] - a_r), 0.01 * a_i)
+            if a_r > 0:
+                self.assertAlmostEqual(r["reflected"] / a_r, 1.0, delta=0.01)
+                self.assertAlmostEqual(r["kr"], a_r / a_i, delta=0.01 * a_r / a_i)
+
+    def test_direction_matters(self):
+        # A wave travelling towards -x is all "reflected".
+        t, e1, e2, period, depth = self.synthetic(0.0, 0.02, 0.3)
+        r = waves.goda_suzuki(t, e1, e2, period, 0.3, depth)
+        self.assertLess(r["incident"], 1e-4)
+        self.assertAlmostEqual(r["reflected"], 0.02, delta=2e-4)
+
+    def test_higher_harmonic_noise_is_rejected(self):
+        t, e1, e2, period, depth = self.synthetic(0.02, 0.005, 0.3, noise=0.003)
+        r = waves.goda_suzuki(t, e1, e2, period, 0.3, depth)
+        self.assertAlmostEqual(r["incident"] / 0.02, 1.0, delta=0.01)
+        self.assertAlmostEqual(r["reflected"] / 0.005, 1.0, delta=0.01)
+
+    def test_singular_spacing_is_flagged(self):
+        period, depth = 1.3, 0.4
+        half = waves.dispersion(period, depth)["wavelength"] / 2
+        t, e1, e2, _, _ = self.synthetic(0.02, 0.004, half * 1.01)
+        self.assertFalse(waves.goda_suzuki(t, e1, e2, period, half * 1.01, depth)["spacing_ok"])
+
+
+if __name__ == "__main__":
+    unittest.main()
