@@ -247,6 +247,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   group_v_old_.resize(ng);
   group_rest_.resize(ng);
   group_z_.resize(ng);
+  group_pinned_.resize(ng);
   for (std::size_t g = 0; g < ng; ++g) {
     const std::uint32_t i = group_particles_[g];
     const Vec2 p = s.position[i];
@@ -257,6 +258,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     if (rest_z_by_id_[id] == kUnset) rest_z_by_id_[id] = p.z;  // first sight: at rest
     group_rest_[g] = rest_z_by_id_[id];
     group_z_[g] = p.z;
+    group_pinned_[g] = p.x < x0;
   }
 }
 
@@ -332,6 +334,7 @@ void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::V
       const std::size_t k = group_first_[g] + a;
       v += Vec2{un[k], wn[k]} * group_w_[g][a];
     }
+    if (group_pinned_[g]) v.z = 0.0;
     out[g] = v;
   }
 }

@@ -227,6 +227,10 @@ class HybridInterface {
   std::vector<double> damp_work_;
   std::vector<double> rest_z_by_id_;          // height at rest of each group particle, by id
   std::vector<double> group_rest_, group_z_;  // per group particle: at rest, at layout time
+  /// Per group particle: behind the left end of the lower region (x < 0, under a piston or flap
+  /// whose floor the row reaches behind it, lattice.cpp): held at its height, so that the paddle's
+  /// lowest particles always slide on it and no fluid slips under the paddle.
+  std::vector<char> group_pinned_;
   mutable std::vector<double> nodal_raw_, nodal_;
 
   // Implicit term: rows of the PPE coupled to the group, entries (group slot, coefficient).
