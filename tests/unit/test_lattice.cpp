@@ -130,3 +130,44 @@ TEST(Lattice, HybridChannelHasAnInterfaceRowAndAWedge) {
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NE(p.group[i], geometry::kInterfaceGroup);
   EXPECT_GT(p.count(Kind::Fluid), 200u * 50u - 80u);
 }
+
+TEST(Lattice, PistonPaddleReplacesTheLeftWallAndItsFloorReachesBehindIt) {
+  // Stroke 0.06 m: the paddle travels 0.03 m either way; 5 layers (re = 3.1 l0) of 0.01 m.
+  const std::string base =
+      "spacing: 0.01\n"
+      "time: {end: 0.1}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.4, wall_height: 0.1}}\n"
+      "interface: {depth: 0.15}\n";
+  for (const bool hybrid : {false, true}) {
+    const Case c = load_case_from_string(
+        base + (hybrid ? "hybrid: true\n" : "") + "wavemaker: {type: piston, period: 1.0, stroke: 0.06}\n",
+        "piston.yaml");
+    const ParticleSet s = geometry::generate_particles(c);
+    const double floor = hybrid ? -0.15 : -0.4;
+    std::size_t paddle_wall = 0, paddle = 0;
+    double floor_x_min = 1.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Vec2 r = s.position[i];
+      if (s.group[i] == geometry::kWaveMakerGroup) {
+        ++paddle;
+        EXPECT_TRUE(r.x < 0.0 && r.x > -0.05 && r.z > floor && r.z < 0.1) << r.x << " " << r.z;
+        if (s.kind[i] == Kind::Wall) {
+          ++paddle_wall;
+          EXPECT_NEAR(r.x, -0.005, 1e-12);
+        }
+      }
+      // Nothing fixed on the left above the floor: the paddle is the whole left wall there.
+      if (s.group[i] == geometry::kFixed && r.x < 0.0) EXPECT_LT(r.z, floor) << r.x << " " << r.z;
+      const bool floor_group = hybrid ? s.group[i] == geometry::kInterfaceGroup
+                                      : s.group[i] == geometry::kFixed && r.z < floor;
+      if (floor_group) floor_x_min = std::min(floor_x_min, r.x);
+      if (s.kind[i] == Kind::Fluid) EXPECT_GT(r.x, 0.0);
+    }
+    const int rows = hybrid ? 25 : 50;  // from z = -d (or -h) to the wall top 0.1 m
+    EXPECT_EQ(paddle_wall, static_cast<std::size_t>(rows)) << hybrid;
+    EXPECT_EQ(geometry::default_wall_layers(3.1, 3.1), 5);
+    EXPECT_EQ(paddle, 5u * rows) << hybrid;
+    // The floor under the paddle reaches its travel (0.03 m) plus the layers (0.05 m) behind x = 0.
+    EXPECT_LT(floor_x_min, -0.08) << hybrid;
+  }
+}

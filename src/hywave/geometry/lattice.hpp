@@ -18,7 +18,7 @@ namespace hywave::geometry {
 /// Solid groups: wall and dummy particles of a group move together. Fixed walls are kFixed.
 constexpr std::int32_t kFixed = -1;
 constexpr std::int32_t kInterfaceGroup = 0;  ///< the MPS/BEM interface row and its dummies
-constexpr std::int32_t kWaveMakerGroup = 1;  ///< the wave maker's wedge
+constexpr std::int32_t kWaveMakerGroup = 1;  ///< the wave maker: plunger wedge or paddle
 constexpr std::int32_t kBodyGroupBase = 2;   ///< body b of the case is group kBodyGroupBase + b
 
 /// The hull of a body at t = 0: its rest hull rotated by initial_angle about the centre of
@@ -30,7 +30,8 @@ std::vector<Vec2> placed_hull(const BodySpec& b);
 int default_wall_layers(double re_number_density, double re_laplacian);
 
 /// The walls a case describes: its geometry.walls, plus for a channel the end walls and bottom
-/// (or, in a hybrid run, the interface row at z = -d), plus the wave maker's wedge and the bodies; each with the
+/// (or, in a hybrid run, the interface row at z = -d), plus the wave maker (a plunger's wedge,
+/// or a piston / flap paddle replacing the left wall down to its hinge) and the bodies; each with the
 /// group its particles belong to.
 struct SolidOutline {
   WallSpec wall;
