@@ -86,10 +86,12 @@ Record window(const Record& r, double t0, double t1) {
 
 // Piston waves (kh = 1 in h = 0.3 m: T = 1.257 s, L = 1.885 m, target H = 4 cm; l0 = 0.02 m,
 // 2 particles per wave height) in a 4 m channel, with and without a one-wavelength absorbing
-// zone. Measured (1 thread, ~70 s per run): without the zone the mean height over x = 0.8-1.6 m
-// before the reflection returns is 38-39 mm (-4 %) and the two-gauge Kr about 1 (the closed
-// tank); with it Kr is a few per cent. The full figures for kh = 1-3 are in the commit that added
-// this test (scripts/waves.py --reflection on longer runs).
+// zone. Measured (1 thread on a loaded 2-core machine, 255 s for both runs): without the zone the
+// mean height over x = 0.8-1.6 m before the reflection returns is 43.4 mm (+8.6 %) and the
+// two-gauge Kr 0.79 (the closed tank; the record mixes the reflection with its re-reflection from
+// the paddle); with it Kr = 0.036 and the incident height 44.7 mm. In a 6 m channel with the
+// default 1.5-wavelength zone the same wave measured -3 % to +2 % and Kr 0.03-0.09
+// (scripts/waves.py --reflection).
 TEST(PaddleWaves, PistonHeightMatchesBieselAndTheAbsorberRemovesTheReflection) {
   const double h = 0.3, kh = 1.0, height = 0.04, g = 9.81;
   const double k = kh / h;
