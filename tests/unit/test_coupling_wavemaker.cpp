@@ -3,11 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include "hywave/coupling/interface.hpp"
+#include "hywave/geometry/lattice.hpp"
+#include "hywave/io/case_loader.hpp"
 #include "hywave/wavemakers/plunger.hpp"
+#include "hywave/wavemakers/wave_maker.hpp"
 
 using namespace hywave;
 
@@ -171,4 +175,51 @@ TEST(PlungerMotion, RampedSineWithConsistentVelocity) {
     const double fd = (m.displacement(t + h) - m.displacement(t - h)) / (2 * h);
     EXPECT_NEAR(m.velocity(t), fd, 1e-7) << t;
   }
+}
+
+// A piston in a hybrid channel: its face velocity below the interface is the lower region's
+// left-wall flux, so at the wall the interface velocity is the paddle's, and the flow it drives
+// fades into the tank (still water: the interface potential holds no waves).
+TEST(PaddleBelowTheInterface, LeftWallCarriesThePaddleVelocity) {
+  const Case c = load_case_from_string(
+      "spacing: 0.01\n"
+      "time: {end: 1.0}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.5, wall_height: 0.1}}\n"
+      "hybrid: true\n"
+      "interface: {depth: 0.15, coupling: explicit}\n"
+      "wavemaker: {type: piston, period: 1.0, stroke: 0.04, ramp_periods: 0}\n",
+      "piston.yaml");
+  const auto wm = wavemakers::make_wave_maker(c.wavemaker);
+  ASSERT_TRUE(wm->has_face());
+  ParticleSet s = geometry::generate_particles(c);
+  coupling::HybridInterface still(c), moving(c);
+  ParticleSet s2 = s;
+  const double t = 0.1, dt = 1e-3;  // paddle velocity 0.02 * 2 pi cos(0.2 pi) = 0.102 m/s
+  moving.prescribe_left_wall(*wm, t);
+  still.begin_step(s, dt, c.gravity);
+  moving.begin_step(s2, dt, c.gravity);
+  const double u = wm->face_velocity(-0.3, t);
+  EXPECT_NEAR(u, 0.04 * std::numbers::pi * std::cos(0.2 * std::numbers::pi), 1e-12);
+  EXPECT_NEAR(moving.velocity_at(0.0).x, u, 1e-12);  // the corner: the wall's normal velocity
+  EXPECT_NEAR(still.velocity_at(0.0).x, 0.0, 1e-12);
+  // The interface holds the potential (uniform here), so the flow the paddle drives leaves the
+  // lower region through it next to the paddle: the flux through the interface balances the
+  // volume the paddle sweeps below it, u (h - d_bem), and it fades away from the paddle.
+  double flux = 0.0;
+  const int n = 2000;
+  for (int i = 0; i < n; ++i) flux += moving.velocity_at((i + 0.5) * 2.0 / n).z * 2.0 / n;
+  const double swept = u * (0.5 - coupling::bem_interface_depth(0.15, 0.01));
+  std::printf("[ measured ] interface flux %.5g m^2/s, swept %.5g m^2/s\n", flux, swept);
+  // Measured -2.9 % at l0 = 0.01 m (-5.9 % at 0.02 m): first order, from the corner where the
+  // fixed potential meets the moving wall (w is log-singular there and the corner value is the
+  // smooth extrapolation of the nodes next to it, solver.hpp).
+  EXPECT_NEAR(flux / swept, 1.0, 0.05) << flux << " " << swept;
+  EXPECT_GT(moving.velocity_at(0.05).z, 0.0);
+  EXPECT_LT(std::abs(moving.velocity_at(1.9).z), 0.02 * moving.velocity_at(0.05).z);
+  EXPECT_NEAR(still.velocity_at(0.05).z, 0.0, 1e-12);
+  // The interface row behind the paddle (x < 0) stays put, and nothing else in the group moved
+  // differently from the still case but for the paddle's flow.
+  for (std::size_t i = 0; i < s2.size(); ++i)
+    if (s2.group[i] == geometry::kInterfaceGroup && s2.position[i].x < 0.0)
+      EXPECT_EQ(s2.velocity[i].z, 0.0) << s2.position[i].x;
 }
