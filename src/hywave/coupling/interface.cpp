@@ -179,6 +179,10 @@ HybridInterface::HybridInterface(const Case& c)
   dphi_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nn));
   bem_->solve(phi_eigen_);
   if (implicit_) bem_->interface_flux_operator();  // built once, with the factorization
+  q_walls_ = Eigen::VectorXd::Zero(bem_->n_walls());
+  left_slots_ = bem_->wall_slots(bem::Tag::LeftWall);
+  slot_points_ = bem_->wall_slot_points();
+  if (c.absorber.enabled) absorber_.emplace(c);
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
   damp_ = c.interface.short_wave_damping;
@@ -243,6 +247,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   group_v_old_.resize(ng);
   group_rest_.resize(ng);
   group_z_.resize(ng);
+  group_pinned_.resize(ng);
   for (std::size_t g = 0; g < ng; ++g) {
     const std::uint32_t i = group_particles_[g];
     const Vec2 p = s.position[i];
@@ -253,6 +258,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     if (rest_z_by_id_[id] == kUnset) rest_z_by_id_[id] = p.z;  // first sight: at rest
     group_rest_[g] = rest_z_by_id_[id];
     group_z_[g] = p.z;
+    group_pinned_[g] = p.x < x0;
   }
 }
 
@@ -297,7 +303,10 @@ void HybridInterface::solve_velocities(double dt) {
         high_pass_.seen(k, phi_[k] + dt * high_pass_.rate(k, nodal_[k]));
   exchange_s_ += seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  bem_->solve(phi_eigen_);  // back-substitution only
+  if (wall_flux_)
+    bem_->solve(phi_eigen_, q_walls_);  // back-substitution only
+  else
+    bem_->solve(phi_eigen_);
   solve_s_ += seconds_since(t1);
   group_velocities(bem_->interface_u(), bem_->interface_w(), group_v_);
 }
@@ -307,7 +316,13 @@ void HybridInterface::commit_potential(double dt) {
   const std::size_t nn = node_x_.size();
   for (std::size_t k = 0; k < nn; ++k) phi_[k] += dt * high_pass_.rate(k, nodal_[k]);
   if (damp_) damp_short_waves(phi_, damp_work_);
+  if (absorber_) absorber_->damp(node_x_, phi_, dt);  // the lower region's part of the beach
   high_pass_.update(nodal_, phi_, dt);
+}
+
+void HybridInterface::prescribe_left_wall(const wavemakers::WaveMaker& wm, double t) {
+  for (int slot : left_slots_) q_walls_[slot] = -wm.face_velocity(slot_points_[slot].z, t);
+  wall_flux_ = true;
 }
 
 void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
@@ -319,6 +334,7 @@ void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::V
       const std::size_t k = group_first_[g] + a;
       v += Vec2{un[k], wn[k]} * group_w_[g][a];
     }
+    if (group_pinned_[g]) v.z = 0.0;
     out[g] = v;
   }
 }
