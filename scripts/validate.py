@@ -880,7 +880,7 @@ def validate_floating(r, figdir):
     # The paper's case: motions (Fig. 11) and close-ups (Fig. 10).
     lines += ["### Green water on a moored hull (the seed paper's Figs. 9-11)", "",
               "`examples/floating_greenwater.yaml`: the T = 1.0 s plunger channel with a 0.4 m x "
-              "0.1 m hull of freeboard 15 mm in its middle, two horizontal springs, l0 = "
+              "0.1 m hull of freeboard 10 mm (density 900 kg/m^3) in its middle, two horizontal springs, l0 = "
               f"{cfg['green_spacing']} m, {cfg['green_end']:g} s, hybrid and pure MPS.", "",
               "| model | particles | wall time | max sway [mm] | heave range [mm] | max roll [deg] "
               "| max water on deck [kg/m] |", "|---|---:|---:|---:|---:|---:|---:|"]
@@ -963,25 +963,26 @@ def machine_lines(r):
 
 
 def previous_sections(report):
-    """{case: lines} of an existing report, split at the <!-- case: NAME --> markers; a report
-    written before the markers existed is split at its '## ' headings by the titles each case
-    writes. '_header' holds the previous report's date and git lines."""
+    """{case: (lines, provenance)} of an existing report, split at its
+    <!-- case: NAME | provenance --> markers; a report written before the markers existed is
+    split at its '## ' headings by the titles each case writes, with that report's date and git
+    revision as the provenance of every section."""
     try:
         with open(report) as f:
             text = f.read().splitlines()
     except OSError:
         return {}
+    header = "; ".join(ln[2:] for ln in text if ln.startswith("- date:") or ln.startswith("- hywave:"))
     out, cur = {}, None
-    header = [ln[2:] for ln in text if ln.startswith("- date:") or ln.startswith("- hywave:")]
     if any(ln.startswith("<!-- case: ") for ln in text):
         for ln in text:
-            m = re.match(r"<!-- (/?)case: (\w+) -->", ln)
+            m = re.match(r"<!-- (/?)case: (\w+)(?: \| (.*))? -->", ln)
             if m:
                 cur = None if m.group(1) else m.group(2)
                 if cur:
-                    out[cur] = []
+                    out[cur] = ([], m.group(3) or header)
             elif cur:
-                out[cur].append(ln)
+                out[cur][0].append(ln)
     else:
         titles = {"## Hydrostatic": "hydrostatic", "## Dam break": "dambreak", "## BEM": "bem",
                   "## Sloshing": "sloshing", "## Wave channel": "channel",
@@ -990,11 +991,9 @@ def previous_sections(report):
             if ln.startswith("## "):
                 cur = next((v for k, v in titles.items() if ln.startswith(k)), None)
                 if cur:
-                    out.setdefault(cur, [])
+                    out.setdefault(cur, ([], header))
             if cur:
-                out[cur].append(ln)
-    if header:
-        out["_header"] = "; ".join(header)
+                out[cur][0].append(ln)
     return out
 
 
@@ -1027,12 +1026,15 @@ def main(argv=None):
     # sections and keeps the others (each says where its runs and commands came from).
     kept = previous_sections(report) if args.only else {}
     body = []
+    here = "; ".join(ln[2:] for ln in machine_lines(r) if ln.startswith("- date:") or
+                     ln.startswith("- hywave:"))
     for name in CASES:
         if name not in only:
             if name in kept:
-                body += [f"<!-- case: {name} -->"] + kept[name] + [f"<!-- /case: {name} -->"]
+                lines, prov = kept[name]
+                body += [f"<!-- case: {name} | {prov} -->"] + lines + [f"<!-- /case: {name} -->"]
             continue
-        body.append(f"<!-- case: {name} -->")
+        body.append(f"<!-- case: {name} | {here} -->")
         try:
             if name == "hydrostatic":
                 body += validate_hydrostatic(r, figdir)
@@ -1057,10 +1059,10 @@ def main(argv=None):
     head += machine_lines(r)
     head += [f"- cases: {', '.join(only)}; report written in {fmt_s(time.time() - t_start)} "
              "(including runs made this time)"]
-    if kept:
-        head += [f"- sections kept from the previous report (their own runs and commands are "
-                 f"quoted in them): {', '.join(k for k in CASES if k in kept and k not in only)}"
-                 + (f"; previous report's header: {kept['_header']}" if kept.get("_header") else "")]
+    for k in CASES:
+        if k in kept and k not in only:
+            head += [f"- section {k} kept from an earlier report ({kept[k][1]}); its runs and "
+                     "commands are quoted in it"]
     head += [""]
     if r.failures:
         head += ["**Failed runs:**", ""] + [f"- {n}: {m}" for n, m in r.failures] + [""]
