@@ -911,15 +911,23 @@ def validate_floating(r, figdir):
         axes[-1].set_xlabel("t [s]")
         axes[0].set_title("Moored hull in T = 1.0 s waves (cf. the seed paper's Fig. 11)")
         lines += save_figure(fig, figdir, "floating_greenwater_motions.png", "hull motions")
-        label, d, b = greens[0]
-        k = int(np.argmax(b["deck_water"]))
-        t_green = float(b["t"][k]) if b["deck_water"][k] > 0 else float(b["t"][-1])
-        for tt, nm in ((t_green, "floating_greenwater_deck.png"),):
+        # Close-ups (cf. Fig. 10): the first shipping of water and the most water on deck in
+        # each model.
+        shots = []
+        for label, d, b in greens:
+            tag = label.split()[0].lower()
+            first = np.nonzero(b["deck_water"] > 0.5)[0]
+            if len(first) and label == greens[0][0]:
+                shots.append((d, float(b["t"][first[0]]), f"{label}: water first ships onto the deck",
+                              f"floating_greenwater_first_{tag}.png"))
+            k = int(np.argmax(b["deck_water"]))
+            shots.append((d, float(b["t"][k]), f"{label}: most water on deck",
+                          f"floating_greenwater_deck_{tag}.png"))
+        for d, tt, what, nm in shots:
             try:
                 render.render(d, os.path.join(figdir, nm), time=tt, field="velocity",
-                              window=[1.9, 3.1, -0.2, 0.15],
-                              title=f"{label}, t = {tt:.2f} s (most water on deck)")
-                lines += [f"![close-up around the hull](figures/{nm})", ""]
+                              window=[1.9, 3.1, -0.2, 0.15], title=f"{what}, t = {tt:.2f} s")
+                lines += [f"![{what}](figures/{nm})", ""]
             except Exception as e:  # noqa: BLE001
                 lines += [f"(snapshot failed: {e})", ""]
     return lines
