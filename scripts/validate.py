@@ -808,6 +808,27 @@ def validate_floating(r, figdir):
                     f"t >= 1 s) | {1e3 * draft_meas:.2f} mm ({100 * err:+.2f} % of H/2 = "
                     f"{1e3 * draft:.1f} mm) | within {100 * FLOAT_DRAFT_TOL:.0f} % | "
                     f"{pf(abs(err) <= FLOAT_DRAFT_TOL)} |")
+        # The visible free surface away from the body: the top of the highest fluid particle
+        # (centre + l0/2) in each 1 cm column 0.3-1.6 m and 2.4-3.7 m, in every frame from 1 s.
+        drafts = []
+        for tt, path in hywave_io.read_pvd(d):
+            if tt < 1.0:
+                continue
+            fr = hywave_io.read_vtu(path)
+            fl = fr["kind"].astype(int) == 0
+            tops = []
+            for xc in np.concatenate([np.arange(0.3, 1.6, 0.01), np.arange(2.4, 3.7, 0.01)]):
+                m = fl & (np.abs(fr.x - xc) < l0)
+                if m.any():
+                    tops.append(fr.z[m].max() + 0.5 * l0)
+            drafts.append(np.mean(tops) - (np.interp(tt, b["t"], b["z"]) - H / 2))
+        if drafts:
+            dv = float(np.mean(drafts))
+            ev = dv / draft - 1
+            rows.append(f"| the same draft below the visible free surface away from the box (top of the "
+                        f"fluid particles, {len(drafts)} frames from t = 1 s) | {1e3 * dv:.2f} mm "
+                        f"({100 * ev:+.2f} %) | within {100 * FLOAT_DRAFT_TOL:.0f} % | "
+                        f"{pf(abs(ev) <= FLOAT_DRAFT_TOL)} |")
         rows.append(f"| the same draft below the level of the fluid's hydrostatic pressure beside "
                     f"it ({1e3 * eta_p:+.2f} mm) | {1e3 * (draft_meas + eta_p):.2f} mm "
                     f"({100 * err_local:+.2f} %) | within {100 * FLOAT_DRAFT_TOL:.0f} % | "
