@@ -201,3 +201,35 @@ TEST(RigidBody, MooringSpringPullsBackAndPretensionsCancel) {
   EXPECT_NEAR(body.velocity().x, -80.0 * 0.01 / 4.0 * dt, 1e-12);
   EXPECT_EQ(body.velocity().z, 0.0);  // heave fixed: gravity does not move it
 }
+
+TEST(BodyGeometry, ClipBelowKeepsTheSubmergedPart) {
+  // A square [0, 1] x [-0.6, 0.4] cut at z = 0: the part below is 1 x 0.6.
+  const std::vector<Vec2> sq{{0, -0.6}, {1, -0.6}, {1, 0.4}, {0, 0.4}};
+  const auto wet = geometry::clip_below(sq, 0.0);
+  EXPECT_NEAR(geometry::area_properties(wet).area, 0.6, 1e-14);
+  EXPECT_NEAR(geometry::area_properties(wet).centroid.z, -0.3, 1e-14);
+  EXPECT_TRUE(geometry::clip_below(sq, -1.0).empty());
+  EXPECT_NEAR(geometry::area_properties(geometry::clip_below(sq, 2.0)).area, 1.0, 1e-14);
+}
+
+TEST(BodyGeometry, HullEdgeOnALatticeRowKeepsItsWallRow) {
+  // Edges at z = -0.09 and 0.01 lie between lattice rows ((j + 1/2) l0, l0 = 0.01 m); edges at
+  // -0.085 and 0.015 run through rows. Either way the hull's bottom has a row of wall particles
+  // (the first floating_greenwater run lost it to rounding and sank), and check names the edges.
+  const std::pair<const char*, std::size_t> cases[] = {{"[-0.09, 0.01]", 0}, {"[-0.085, 0.015]", 2}};
+  for (const auto& [z, edges_on_rows] : cases) {
+    SCOPED_TRACE(z);
+    const Case c = load_case_from_string(
+        tank_with(std::string("  - {rectangle: {x: [0.5, 0.7], z: ") + z + "}, density: 900}\n"),
+        "case.yaml");
+    const ParticleSet s = geometry::generate_particles(c);
+    const double bottom = c.bodies[0].hull[0].z;
+    int bottom_walls = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.group[i] == geometry::kBodyGroupBase && s.kind[i] == Kind::Wall &&
+          s.position[i].z < bottom + c.spacing && s.position[i].x > 0.52 && s.position[i].x < 0.68)
+        ++bottom_walls;
+    EXPECT_GE(bottom_walls, 15);
+    EXPECT_EQ(geometry::hull_edges_on_lattice(c.bodies[0], c.spacing).size(), edges_on_rows);
+  }
+}
