@@ -49,6 +49,8 @@ endif()
 add_executable(hywave app/main.cpp)
 target_link_libraries(hywave PRIVATE hywave::core CLI11::CLI11)
 target_compile_options(hywave PRIVATE -Wall -Wextra)
+# hywave render / plot run the repository's scripts (system Python with numpy and matplotlib).
+target_compile_definitions(hywave PRIVATE HYWAVE_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 
 add_subdirectory(tools)
 

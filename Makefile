@@ -6,7 +6,7 @@ DEMO_CASE ?= examples/channel_T1.0_h0.5.yaml
 DEMO_ARGS ?= --end-time 6 --threads 2
 CMAKE_FLAGS ?=
 DEPS := cmake g++ make libeigen3-dev libyaml-cpp-dev libfmt-dev libcli11-dev libgtest-dev \
-        libgmock-dev libbenchmark-dev libhypre-dev libopenmpi-dev python3-numpy python3-matplotlib python3-yaml
+        libgmock-dev libbenchmark-dev libhypre-dev libopenmpi-dev python3-numpy python3-matplotlib python3-yaml python3-scipy
 
 .PHONY: deps build demo test bench validate clean
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <iostream>
+#include <vector>
 #include <omp.h>
 
 #include "hywave/geometry/lattice.hpp"
@@ -110,6 +111,15 @@ int main(int argc, char** argv) {
                 "Write into an output folder that holds another case's results or other files");
 
   auto* check = app.add_subcommand("check", "Validate a case and print what the run would be");
+  // Pictures without ParaView: thin forwards to the repository's plotting scripts.
+  auto* render = app.add_subcommand(
+      "render",
+      "Particle snapshot to PNG: OUTDIR [--time T | --frame N] [--field pressure|velocity|kind] "
+      "[--window x0,x1,z0,z1] -o FILE.png (scripts/render.py)");
+  render->prefix_command();
+  auto* plot = app.add_subcommand(
+      "plot", "PNG plots of every time series of a run: OUTDIR -o DIR (scripts/plot.py)");
+  plot->prefix_command();
   check->add_option("case", case_file, "Case file (YAML)")->required();
   check->add_option("--set", overrides, "Override a case key: key.path=value (repeatable)");
 
@@ -117,6 +127,21 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitInput;
+  }
+
+  if (*render || *plot) {
+    // Replace this process by the script, so that its output, errors and exit code are the
+    // command's own.
+    const std::string script =
+        std::string(HYWAVE_SCRIPTS_DIR) + (*render ? "/render.py" : "/plot.py");
+    std::vector<std::string> args{"/usr/bin/python3", script};
+    for (const std::string& a : (*render ? render : plot)->remaining()) args.push_back(a);
+    std::vector<char*> cargs;
+    for (std::string& a : args) cargs.push_back(a.data());
+    cargs.push_back(nullptr);
+    execv(cargs[0], cargs.data());
+    std::cerr << "hywave: cannot start /usr/bin/python3 " << script << " (install python3-matplotlib: make deps)\n";
+    return kExitIo;
   }
 
   try {

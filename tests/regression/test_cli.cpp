@@ -228,3 +228,26 @@ TEST(Cli, SigtermStopsCleanlyWithAWholeSummary) {
   EXPECT_GE(rows, 2);
   fs::remove_all(dir);
 }
+
+TEST(Cli, RenderAndPlotWritePngs) {
+  const fs::path dir = temp_dir("pictures");
+  const std::string c = write_case(dir, "small.yaml", kSmallCase);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run("run " + c + " -o " + out.string()).code, 0);
+  auto is_png = [](const fs::path& p) {
+    const std::string s = read(p);
+    return s.size() > 1000 && s.compare(1, 3, "PNG") == 0;
+  };
+  auto r = run("render " + out.string() + " --field velocity -o " + (dir / "snap.png").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(is_png(dir / "snap.png"));
+  r = run("plot " + out.string() + " -o " + (dir / "plots").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(is_png(dir / "plots" / "probes_pressure.png")) << r.output;
+  EXPECT_TRUE(is_png(dir / "plots" / "probes_front.png")) << r.output;
+  // Not an output folder: a message and a non-zero exit.
+  r = run("plot " + dir.string() + "/nothing -o " + (dir / "p2").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("not a hywave output folder"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
