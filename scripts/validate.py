@@ -43,7 +43,7 @@ import waves  # noqa: E402
 import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
-CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating"]
+CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -57,6 +57,7 @@ SLOSH_PERIOD_TOL = 0.02     # the same accuracy for a standing wave's period
 FLOAT_DRAFT_TOL = 0.02      # issue 4: a box of density rho/2 floats at half its height within 2%
 FLOAT_FORCE_TOL = 0.01      # a fixed box feels the weight of the water it displaces within 1%
 FLOAT_PERIOD_TOL = 0.05     # heave natural period within 5% of linear theory
+STEADY_TOL = 0.05           # issue 6: wave height steady over the last 30 of 60 periods
 DAMBREAK_L = 0.146          # column width [m] of examples/dambreak.yaml
 HYDRO_DEPTH = 0.5           # water depth [m] of examples/hydrostatic.yaml, surface at z = 0
 # The settled variant of the hydrostatic tank (information only).
@@ -76,6 +77,7 @@ SETTINGS = {
                      "primary": 0.00365},
         "floating": {"spacing": 0.005, "eq_end": 3.0, "decay_end": 5.0, "green_end": 10.0,
                      "green_spacing": 0.01},
+        "wavemakers": {"periods": 60, "spacing": 0.01},
     },
     "quick": {
         "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
@@ -84,6 +86,7 @@ SETTINGS = {
         "dambreak": {"end": 0.26, "spacings": [0.0073], "optional": [], "primary": 0.0073},
         "floating": {"spacing": 0.01, "eq_end": 2.0, "decay_end": 4.0, "green_end": 4.0,
                      "green_spacing": 0.02},
+        "wavemakers": {"periods": 12, "spacing": 0.02},
     },
 }
 
@@ -110,7 +113,7 @@ class Runner:
 
     def cmd(self, case_file, outdir, end, sets):
         c = [self.hywave, "run", case_file, "-o", outdir, "--end-time", repr(end),
-             "--threads", str(self.args.threads)]
+             "--threads", str(self.args.threads), "--force"]  # validate.py owns out/validation
         for k, v in sets.items():
             c += ["--set", f"{k}={v}"]
         return c
@@ -130,7 +133,10 @@ class Runner:
         cmd = self.cmd(case_file, outdir, end, sets)
         stamp = os.path.join(outdir, "validate_args.json")
         summary_path = os.path.join(outdir, "summary.json")
-        rel_cmd = [os.path.relpath(a, ROOT) if os.path.isabs(a) else a for a in cmd]
+        # The command as reported and stamped leaves out --force (the run log already sits in the
+        # folder when hywave starts, so validate.py always passes it).
+        rel_cmd = [os.path.relpath(a, ROOT) if os.path.isabs(a) else a for a in cmd
+                   if a != "--force"]
         if not self.args.rerun and os.path.exists(summary_path) and os.path.exists(stamp):
             try:
                 with open(stamp) as f:
@@ -954,6 +960,51 @@ def validate_floating(r, figdir):
     return lines
 
 
+def validate_wavemakers(r, figdir):
+    """Issue 6: a 60-period piston run with the absorber; is its height steady?"""
+    cfg = SETTINGS[r.mode]["wavemakers"]
+    case_file = "examples/piston_longrun.yaml"
+    T = 1.028
+    n = cfg["periods"]
+    outdir, summ, cmd = r.run("piston_longrun", case_file, round(n * T + 0.02, 3),
+                              {"spacing": cfg["spacing"]})
+    lines = ["## Wave makers: a long regular-wave run with the absorber", "",
+             f"`{case_file}`: piston waves, kh = 1 (T = {T} s, h = 0.2 m), Biesel target height "
+             f"30 mm, default absorber over the last 1.5 wavelengths of the 5 m channel, pure MPS "
+             f"at l0 = {cfg['spacing']} m, {n} periods. The height of each period at a gauge is "
+             "twice the amplitude of the best-fitting sinusoid over that period "
+             "(`scripts/waves.py`, `height_history`).", ""]
+    lines += run_info_lines("run", outdir, summ, cmd)
+    if summ is None or summ.get("status") != "completed":
+        return lines + ["**run failed**", ""]
+    half = n // 2
+    rows = ["| gauge | mean H, periods 10-" + str(half) + " [mm] | mean H, last " + str(n - half) +
+            " periods [mm] | spread (std/mean), last half | change | result |",
+            "|---|---:|---:|---:|---:|---|"]
+    hist = []
+    for x in (1.0, 2.0):
+        a = waves.steadiness(outdir, x, T, 10, half)
+        b = waves.steadiness(outdir, x, T, half, n)
+        change = b["mean"] / a["mean"] - 1
+        ok = abs(change) <= STEADY_TOL and b["spread"] <= STEADY_TOL
+        rows.append(f"| {b['gauge']} (x = {b['x']:.2f} m) | {1e3 * a['mean']:.2f} | "
+                    f"{1e3 * b['mean']:.2f} | {100 * b['spread']:.1f} % | {100 * change:+.1f} % | "
+                    f"{pf(ok)} (within {100 * STEADY_TOL:.0f} %) |")
+        hist.append(b)
+    lines += rows + [""]
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for h in hist:
+        ax.plot(h["t"] / T, 1e3 * h["H"], "o-", ms=2, lw=0.8, label=f"{h['gauge']}")
+    ax.axhline(30, color="k", ls="--", lw=0.8, label="Biesel target")
+    ax.set_xlabel("wave-maker periods")
+    ax.set_ylabel("wave height [mm]")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    ax.set_title("Piston waves with the absorber: height per period")
+    lines += save_figure(fig, figdir, "piston_longrun_height.png", "wave height per period")
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -1077,6 +1128,8 @@ def main(argv=None):
                 body += validate_channel(r, figdir)
             elif name == "floating":
                 body += validate_floating(r, figdir)
+            elif name == "wavemakers":
+                body += validate_wavemakers(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]

@@ -137,6 +137,35 @@ def reflection(outdir, x1, x2, window=None):
     return res
 
 
+def height_history(t, eta, period):
+    """Wave height of each wave-maker period: the harmonic amplitude (2 |a + ib|) of eta over
+    consecutive windows of one period, with their mid times. Returns (t_mid, H) arrays."""
+    omega = 2.0 * math.pi / period
+    t_mid, heights = [], []
+    t0 = t[0]
+    while t0 + period <= t[-1] + 1e-9:
+        m = (t >= t0) & (t < t0 + period)
+        if np.count_nonzero(m) >= 8:
+            a, b = harmonic(t[m], eta[m], omega)
+            t_mid.append(t0 + 0.5 * period)
+            heights.append(2.0 * math.hypot(a, b))
+        t0 += period
+    return np.array(t_mid), np.array(heights)
+
+
+def steadiness(outdir, x, period, first, last):
+    """Mean wave height at the gauge nearest x over wave-maker periods [first, last) and their
+    relative spread (standard deviation / mean)."""
+    pr = hywave_io.read_probes(outdir)
+    cols = gauge_columns(pr)
+    name, gx = min(cols, key=lambda c: abs(c[1] - x))
+    tm, h = height_history(pr["t"], pr[name] - np.mean(pr[name]), period)
+    m = (tm >= first * period) & (tm < last * period)
+    return {"gauge": name, "x": gx, "mean": float(np.mean(h[m])),
+            "spread": float(np.std(h[m]) / np.mean(h[m])), "periods": int(np.count_nonzero(m)),
+            "t": tm, "H": h}
+
+
 def gauge_columns(probes):
     cols = []
     for name in probes:
