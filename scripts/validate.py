@@ -978,19 +978,29 @@ def validate_wavemakers(r, figdir):
     if summ is None or summ.get("status") != "completed":
         return lines + ["**run failed**", ""]
     half = n // 2
-    rows = ["| gauge | mean H, periods 10-" + str(half) + " [mm] | mean H, last " + str(n - half) +
-            " periods [mm] | spread (std/mean), last half | change | result |",
-            "|---|---:|---:|---:|---:|---|"]
+    q = half + (n - half) // 2
+    rows = [f"| gauge | Biesel target | mean H, periods 10-{half} | mean H, {half}-{q} | mean H, "
+            f"{q}-{n} | change between the last two | trend over the last {n - half} | spread of "
+            "single periods | result |", "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
     hist = []
     for x in (1.0, 2.0):
         a = waves.steadiness(outdir, x, T, 10, half)
-        b = waves.steadiness(outdir, x, T, half, n)
-        change = b["mean"] / a["mean"] - 1
-        ok = abs(change) <= STEADY_TOL and b["spread"] <= STEADY_TOL
-        rows.append(f"| {b['gauge']} (x = {b['x']:.2f} m) | {1e3 * a['mean']:.2f} | "
-                    f"{1e3 * b['mean']:.2f} | {100 * b['spread']:.1f} % | {100 * change:+.1f} % | "
-                    f"{pf(ok)} (within {100 * STEADY_TOL:.0f} %) |")
-        hist.append(b)
+        b = waves.steadiness(outdir, x, T, half, q)
+        c = waves.steadiness(outdir, x, T, q, n)
+        last = waves.steadiness(outdir, x, T, half, n)
+        m = (last["t"] >= half * T) & (last["t"] < n * T)
+        slope = np.polyfit(last["t"][m] / T, last["H"][m], 1)[0]  # per period
+        trend = slope * (n - half) / last["mean"]
+        change = c["mean"] / b["mean"] - 1
+        ok = abs(change) <= STEADY_TOL and abs(trend) <= STEADY_TOL
+        rows.append(f"| {last['gauge']} (x = {last['x']:.2f} m) | 30.0 mm | {1e3 * a['mean']:.2f} mm | "
+                    f"{1e3 * b['mean']:.2f} mm | {1e3 * c['mean']:.2f} mm | {100 * change:+.1f} % | "
+                    f"{100 * trend:+.1f} % | {100 * last['spread']:.1f} % | {pf(ok)} (change and "
+                    f"trend within {100 * STEADY_TOL:.0f} %) |")
+        hist.append(last)
+    lines += ["Steadiness is judged on the means of the last two quarters and the linear trend over "
+              "the last half; the spread of single periods (a gauge reads the top of the highest "
+              "particle, 3 particles per wave height here) is given for information.", ""]
     lines += rows + [""]
     fig, ax = plt.subplots(figsize=(8, 3.5))
     for h in hist:

@@ -158,7 +158,7 @@ def steadiness(outdir, x, period, first, last):
     relative spread (standard deviation / mean)."""
     pr = hywave_io.read_probes(outdir)
     cols = gauge_columns(pr)
-    name, gx = min(cols, key=lambda c: abs(c[1] - x))
+    gx, name = min(cols, key=lambda c: abs(c[0] - x))
     tm, h = height_history(pr["t"], pr[name] - np.mean(pr[name]), period)
     m = (tm >= first * period) & (tm < last * period)
     return {"gauge": name, "x": gx, "mean": float(np.mean(h[m])),
