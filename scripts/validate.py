@@ -998,9 +998,10 @@ def validate_wavemakers(r, figdir):
                     f"{100 * trend:+.1f} % | {100 * last['spread']:.1f} % | {pf(ok)} (change and "
                     f"trend within {100 * STEADY_TOL:.0f} %) |")
         hist.append(last)
-    lines += ["Steadiness is judged on the means of the last two quarters and the linear trend over "
-              "the last half; the spread of single periods (a gauge reads the top of the highest "
-              "particle, 3 particles per wave height here) is given for information.", ""]
+    lines += ["Heights are averaged over the 5 gauges within 0.1 m of each station. Steadiness is "
+              "judged on the means of the last two quarters and the linear trend over the last "
+              "half; the spread of single periods (a gauge reads the top of the highest particle, "
+              "3 particles per wave height here) is given for information.", ""]
     lines += rows + [""]
     fig, ax = plt.subplots(figsize=(8, 3.5))
     for h in hist:

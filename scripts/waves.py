@@ -153,15 +153,24 @@ def height_history(t, eta, period):
     return np.array(t_mid), np.array(heights)
 
 
-def steadiness(outdir, x, period, first, last):
-    """Mean wave height at the gauge nearest x over wave-maker periods [first, last) and their
-    relative spread (standard deviation / mean)."""
+def steadiness(outdir, x, period, first, last, span=0.1):
+    """Mean wave height over wave-maker periods [first, last) and its relative spread (standard
+    deviation / mean of single periods), from the per-period heights averaged over the gauges
+    within `span` of x (a particle gauge reads the top of the highest particle, so single
+    gauges are noisy)."""
     pr = hywave_io.read_probes(outdir)
-    cols = gauge_columns(pr)
-    gx, name = min(cols, key=lambda c: abs(c[0] - x))
-    tm, h = height_history(pr["t"], pr[name] - np.mean(pr[name]), period)
+    cols = [(gx, n) for gx, n in gauge_columns(pr) if abs(gx - x) <= span + 1e-9]
+    if not cols:
+        gx, n = min(gauge_columns(pr), key=lambda c: abs(c[0] - x))
+        cols = [(gx, n)]
+    hs = []
+    for gx, n in cols:
+        tm, h = height_history(pr["t"], pr[n] - np.mean(pr[n]), period)
+        hs.append(h)
+    h = np.mean(hs, axis=0)
     m = (tm >= first * period) & (tm < last * period)
-    return {"gauge": name, "x": gx, "mean": float(np.mean(h[m])),
+    label = cols[0][1] if len(cols) == 1 else f"{cols[0][1]}..{cols[-1][1]} ({len(cols)} gauges)"
+    return {"gauge": label, "x": x, "mean": float(np.mean(h[m])),
             "spread": float(np.std(h[m]) / np.mean(h[m])), "periods": int(np.count_nonzero(m)),
             "t": tm, "H": h}
 
