@@ -27,6 +27,7 @@
 
 #include "hywave/bem/kernels.hpp"
 #include "hywave/bem/radiation.hpp"
+#include "hywave/geometry/polygon.hpp"
 
 namespace {
 
@@ -63,33 +64,6 @@ std::vector<Vec2> parse_hull(const std::string& s) {
     if (item.find_first_not_of(" \t") != std::string::npos) out.push_back(parse_point(item));
   }
   return out;
-}
-
-/// Area, centroid and polar second moment about the origin of a closed polygon (any
-/// orientation; the sign is fixed to positive area).
-struct PolygonMoments {
-  double area = 0.0;
-  Vec2 centroid;
-  double polar_origin = 0.0;  // int (x^2 + z^2) dA [m^4]
-};
-
-PolygonMoments moments(const std::vector<Vec2>& p) {
-  double a2 = 0.0, cx = 0.0, cz = 0.0, ixx = 0.0, izz = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2 u = p[i], v = p[(i + 1) % p.size()];
-    const double c = cross(u, v);
-    a2 += c;
-    cx += (u.x + v.x) * c;
-    cz += (u.z + v.z) * c;
-    ixx += (u.z * u.z + u.z * v.z + v.z * v.z) * c;  // int z^2 dA * 12
-    izz += (u.x * u.x + u.x * v.x + v.x * v.x) * c;  // int x^2 dA * 12
-  }
-  PolygonMoments m;
-  const double sign = a2 < 0.0 ? -1.0 : 1.0;
-  m.area = 0.5 * a2 * sign;
-  m.centroid = Vec2(cx / (3.0 * a2), cz / (3.0 * a2));
-  m.polar_origin = (ixx + izz) / 12.0 * sign;
-  return m;
 }
 
 std::string num(double v) {
@@ -171,15 +145,14 @@ int run(int argc, char** argv) {
   const WettedSection ws = hydrostatics(hull);  // validates the polygon
   std::vector<Vec2> poly = hull;
   if (poly.size() >= 2 && poly.front() == poly.back()) poly.pop_back();
-  const PolygonMoments pm = moments(poly);
+  const hywave::geometry::AreaProperties pm = hywave::geometry::area_properties(poly);
   const double rho = opt.density, g = opt.gravity;
   if (density_ratio > 0.0) mass = density_ratio * rho * pm.area;
   if (!(mass > 0.0)) mass = rho * ws.area;
   const Vec2 cog = cog_s.empty() ? pm.centroid : parse_point(cog_s);
   if (!(inertia > 0.0)) {
-    // Uniform polygon: I_cog = (M / area) (J_origin - area |c|^2) + M |cog - c|^2.
-    const double j_c = pm.polar_origin - pm.area * norm2(pm.centroid);
-    inertia = mass / pm.area * j_c + mass * norm2(cog - pm.centroid);
+    // Uniform polygon: I_cog = (M / area) J_centroid + M |cog - c|^2.
+    inertia = mass / pm.area * pm.polar_moment + mass * norm2(cog - pm.centroid);
   }
   const double c_heave = heave_restoring(ws, rho, g);
   const double c_roll = roll_restoring(ws, cog.z, rho, g);

@@ -36,6 +36,17 @@ void expect_input_error(const std::string& text, const std::string& key, const s
   }
 }
 
+/// The particles of case c and its first body, attached to them.
+struct BodyOnLattice {
+  ParticleSet s;
+  bodies::RigidBody body;
+  explicit BodyOnLattice(const Case& c)
+      : s(geometry::generate_particles(c)),
+        body(c.bodies[0], geometry::kBodyGroupBase, 1000.0, c.spacing) {
+    body.attach(s);
+  }
+};
+
 }  // namespace
 
 TEST(BodyGeometry, AreaPropertiesOfRectangleAndTriangle) {
@@ -119,9 +130,8 @@ TEST(RigidBody, MovesItsParticlesRigidlyAndForcedMotionFollowsItsLaw) {
                 "      heave: {amplitude: 0.02, period: 0.8, ramp_periods: 0}\n"
                 "      roll: {amplitude: 0.1, period: 1.0, phase: 0.5, ramp_periods: 0}\n"),
       "case.yaml");
-  ParticleSet s = geometry::generate_particles(c);
-  bodies::RigidBody body(c.bodies[0], geometry::kBodyGroupBase, 1000.0, c.spacing);
-  body.attach(s);
+  BodyOnLattice lattice(c);
+  auto& [s, body] = lattice;
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.group[i] == geometry::kBodyGroupBase) mine.push_back(i);
@@ -157,9 +167,8 @@ TEST(RigidBody, HydrostaticPressureGivesArchimedesAndNoMoment) {
       tank_with("  - hull: [[0.5, -0.2], [0.7, -0.2], [0.72, -0.1], [0.48, -0.1]]\n"
                 "    density: 700\n"),
       "case.yaml");
-  ParticleSet s = geometry::generate_particles(c);
-  bodies::RigidBody body(c.bodies[0], geometry::kBodyGroupBase, 1000.0, c.spacing);
-  body.attach(s);
+  BodyOnLattice lattice(c);
+  auto& [s, body] = lattice;
   std::vector<double> p(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) p[i] = 9810.0 * -s.position[i].z;
   Vec2 f;
@@ -190,9 +199,8 @@ TEST(RigidBody, MooringSpringPullsBackAndPretensionsCancel) {
                 "      - {attachment: [0.7, 0.06], anchor: [1.1, 0.06], stiffness: 40, "
                 "pretension: 5, damping: 2}\n"),
       "case.yaml");
-  ParticleSet s = geometry::generate_particles(c);
-  bodies::RigidBody body(c.bodies[0], geometry::kBodyGroupBase, 1000.0, c.spacing);
-  body.attach(s);
+  BodyOnLattice lattice(c);
+  auto& [s, body] = lattice;
   for (auto& f : s.surface) f = 1;  // dry: no fluid load
   const double dt = 1e-3;
   body.update(s, 9.81, 0.031, dt, dt);

@@ -24,6 +24,7 @@
 
 #include "hywave/bem/kernels.hpp"
 #include "hywave/bem/radiation.hpp"
+#include "hywave/wavemakers/linear_theory.hpp"
 
 namespace hywave::bem {
 namespace {
@@ -82,7 +83,7 @@ TEST(Radiation, RejectsBadInput) {
 TEST(Radiation, DispersionRelation) {
   for (double t : {0.5, 1.0, 3.0, 10.0}) {
     const double w = omega_of(t);
-    const double k = wavenumber(w, kDepth, kG);
+    const double k = wavemakers::wavenumber(w, kDepth, kG);
     EXPECT_NEAR(kG * k * std::tanh(k * kDepth), w * w, 1e-12 * w * w);
   }
 }

@@ -9,6 +9,7 @@
 
 #include "hywave/bem/kernels.hpp"
 #include "hywave/geometry/polygon.hpp"
+#include "hywave/wavemakers/linear_theory.hpp"
 
 namespace hywave::bem {
 
@@ -83,20 +84,6 @@ void add_graded(std::vector<Panel>& out, Vec2 p0, Vec2 p1, double first, double 
   }
 }
 
-/// Shoelace area and centroid of a closed polygon (counter-clockwise: positive area).
-void area_centroid(const std::vector<Vec2>& p, double& area, Vec2& centroid) {
-  double a2 = 0.0, cx = 0.0, cz = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2 u = p[i], v = p[(i + 1) % p.size()];
-    const double c = cross(u, v);
-    a2 += c;
-    cx += (u.x + v.x) * c;
-    cz += (u.z + v.z) * c;
-  }
-  area = 0.5 * a2;
-  centroid = Vec2(cx / (3.0 * a2), cz / (3.0 * a2));
-}
-
 /// Generalized normal components (n_x, n_z, (x - xr) n_z - (z - zr) n_x) for n = -nu (out of
 /// the body into the fluid) at point x.
 std::array<double, 3> body_normal(const Panel& e, Vec2 ref) {
@@ -157,30 +144,16 @@ WettedSection hydrostatics(std::span<const Vec2> hull_in) {
   s.x_right = arc.back().x;
   s.beam = s.x_right - s.x_left;
   for (const Vec2& p : arc) s.draft = std::max(s.draft, -p.z);
-  area_centroid(arc, s.area, s.centroid);  // closed by the waterline segment back to the start
+  // Closed by the waterline segment back to the start; counter-clockwise, so its signed area is
+  // positive unless the wetted part is degenerate.
+  const geometry::AreaProperties wet = geometry::area_properties(arc);
+  s.area = geometry::signed_area(arc) > 0.0 ? wet.area : 0.0;
+  s.centroid = wet.centroid;
   if (!(s.area > 0.0)) throw std::invalid_argument("hull: submerged part has no area");
   s.waterplane_inertia = s.beam * s.beam * s.beam / 12.0;
   std::reverse(arc.begin(), arc.end());  // right -> left: counter-clockwise around the fluid
   s.contour = std::move(arc);
   return s;
-}
-
-double wavenumber(double omega, double depth, double gravity) {
-  if (!(omega > 0.0) || !(depth > 0.0) || !(gravity > 0.0)) {
-    throw std::invalid_argument("wavenumber: omega, depth and gravity must be > 0");
-  }
-  // x tanh x = K h, x = k h; Newton from x0 = Kh / sqrt(tanh Kh) (exact in both limits).
-  const double kh = omega * omega / gravity * depth;
-  double x = kh / std::sqrt(std::tanh(kh));
-  for (int it = 0; it < 100; ++it) {
-    const double th = std::tanh(x);
-    const double f = x * th - kh;
-    const double df = th + x * (1.0 - th * th);
-    const double dx = f / df;
-    x = std::max(0.5 * x, x - dx);
-    if (std::abs(dx) <= 1e-15 * x) break;
-  }
-  return x / depth;
 }
 
 double heave_restoring(const WettedSection& s, double density, double gravity) {
@@ -225,7 +198,7 @@ RadiationResult RadiationSolver::solve(double omega) const {
   double k0 = 0.0, big_k = 0.0, lambda = 0.0;
   if (!infinite) {
     big_k = omega * omega / g;
-    k0 = wavenumber(omega, h, g);
+    k0 = wavemakers::wavenumber(omega, h, g);
     lambda = 2.0 * kPi / k0;
     res.wavenumber = k0;
     res.wavelength = lambda;

@@ -165,9 +165,6 @@ class RadiationSolver {
   RadiationOptions options_;
 };
 
-/// Real root k of omega^2 = g k tanh(k h) [1/m] (Newton from the deep/shallow-water guess).
-double wavenumber(double omega, double depth, double gravity = 9.81);
-
 /// Undamped natural period of one mode and the radiation damping there.
 struct NaturalPeriod {
   double period = 0.0;         ///< T [s], T = 2 pi sqrt((M + A(2 pi/T)) / C)

@@ -26,10 +26,15 @@ RigidBody::RigidBody(const BodySpec& spec, std::int32_t group, double fluid_dens
                      double spacing)
     : spec_(spec), group_(group), density_(fluid_density), spacing_(spacing) {
   const DofMotion* dofs[3] = {&spec.sway, &spec.heave, &spec.roll};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     mode_[k] = dofs[k]->mode == "fixed"    ? Mode::Fixed
                : dofs[k]->mode == "forced" ? Mode::Forced
                                            : Mode::Free;
+    forced_[k] = {.amplitude = dofs[k]->amplitude,
+                  .omega = 2.0 * std::numbers::pi / dofs[k]->period,
+                  .phase = dofs[k]->phase,
+                  .ramp_time = dofs[k]->ramp_periods * dofs[k]->period};
+  }
   const Vec2 g0 = spec.center_of_gravity + spec.initial_offset;
   q0_ = {g0.x, g0.z, spec.initial_angle};
   q_ = q0_;
@@ -73,33 +78,13 @@ std::vector<Vec2> RigidBody::hull() const {
   return h;
 }
 
-double RigidBody::forced_value(int dof, double t) const {
-  const DofMotion& d = dof == 0 ? spec_.sway : dof == 1 ? spec_.heave : spec_.roll;
-  const double w = 2.0 * std::numbers::pi / d.period, tr = d.ramp_periods * d.period;
-  const double r = t <= 0.0 ? 0.0 : t >= tr ? 1.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * t / tr));
-  return d.amplitude * r * std::sin(w * t + d.phase);
-}
-
-double RigidBody::forced_rate(int dof, double t) const {
-  const DofMotion& d = dof == 0 ? spec_.sway : dof == 1 ? spec_.heave : spec_.roll;
-  const double w = 2.0 * std::numbers::pi / d.period, tr = d.ramp_periods * d.period;
-  double r = 1.0, dr = 0.0;
-  if (t <= 0.0) {
-    r = 0.0;
-  } else if (t < tr) {
-    r = 0.5 * (1.0 - std::cos(std::numbers::pi * t / tr));
-    dr = 0.5 * std::numbers::pi / tr * std::sin(std::numbers::pi * t / tr);
-  }
-  return d.amplitude * (dr * std::sin(w * t + d.phase) + r * w * std::cos(w * t + d.phase));
-}
-
 void RigidBody::move(double t, double dt, ParticleSet& s) {
   for (int k = 0; k < 3; ++k) {
     switch (mode_[k]) {
       case Mode::Free: q_[k] += dt * v_[k]; break;
       case Mode::Forced:
-        q_[k] = q0_[k] + forced_value(k, t);
-        v_[k] = forced_rate(k, t);
+        q_[k] = q0_[k] + forced_[k].value(t);
+        v_[k] = forced_[k].rate(t);
         break;
       case Mode::Fixed: v_[k] = 0.0; break;
     }

@@ -42,6 +42,7 @@
 
 #include "hywave/io/case.hpp"
 #include "hywave/particles/particle_set.hpp"
+#include "hywave/wavemakers/ramped_sine.hpp"
 
 namespace hywave::bodies {
 
@@ -107,14 +108,13 @@ class RigidBody {
 
  private:
   enum class Mode { Free, Fixed, Forced };
-  double forced_value(int dof, double t) const;  ///< displacement from the initial pose
-  double forced_rate(int dof, double t) const;
 
   BodySpec spec_;
   std::int32_t group_;
   double density_;
   double spacing_;
   std::array<Mode, 3> mode_{};
+  std::array<wavemakers::RampedSine, 3> forced_{};  ///< forced laws, from the initial pose
   Dof3 q0_{};  ///< initial pose (x_G, z_G, theta)
   Dof3 q_{}, v_{}, a_{};
   Matrix3 added_mass_{};

@@ -163,31 +163,48 @@ void read_time(MapReader& r, TimeParameters& t) {
   }
 }
 
+/// An outline given either as `rectangle: {x: [x0, x1], z: [z0, z1]}` or as a list of points
+/// under `polygon_key` (fluid blocks, body hulls).
+struct OutlineKeys {
+  std::string polygon_key;
+  std::optional<std::vector<Vec2>> rectangle, polygon;  ///< a rectangle as its 4 corners
+
+  /// Declares and reads both keys of the mapping.
+  static OutlineKeys read(MapReader& r, const std::string& polygon_key) {
+    OutlineKeys o{polygon_key, {}, {}};
+    if (std::optional<MapReader> rect = r.map("rectangle")) {
+      const Vec2 x = read_interval(*rect, "x");
+      const Vec2 z = read_interval(*rect, "z");
+      rect->finish();
+      o.rectangle = std::vector<Vec2>{{x.x, z.x}, {x.z, z.x}, {x.z, z.z}, {x.x, z.z}};
+    }
+    o.polygon = r.optional_points(polygon_key, 3);
+    return o;
+  }
+
+  /// The outline, after r.finish(); InputError unless exactly one form is given and a polygon
+  /// is simple with non-zero area.
+  std::vector<Vec2> resolve(MapReader& r) const {
+    if (rectangle && polygon)
+      r.fail(polygon_key, "give either 'rectangle' or '" + polygon_key + "', not both");
+    if (!rectangle && !polygon)
+      r.fail("", "required key missing: give 'rectangle' or '" + polygon_key + "'");
+    if (rectangle) return *rectangle;
+    const std::string problem = polygon_problem(*polygon);
+    if (!problem.empty()) r.fail(polygon_key, problem);
+    return *polygon;
+  }
+};
+
 FluidBlock read_fluid_block(MapReader& r) {
   FluidBlock b;
-  std::optional<MapReader> rect = r.map("rectangle");
-  Vec2 x, z;
-  if (rect) {
-    x = read_interval(*rect, "x");
-    z = read_interval(*rect, "z");
-    rect->finish();
-  }
-  std::optional<std::vector<Vec2>> polygon = r.optional_points("polygon", 3);
+  const OutlineKeys outline = OutlineKeys::read(r, "polygon");
   b.velocity = r.pair("velocity", b.velocity);
   r.finish();
   if (r.dry_run()) return b;
   b.line = r.line();
-  if (rect && polygon) r.fail("polygon", "give either 'rectangle' or 'polygon', not both");
-  if (!rect && !polygon) r.fail("", "required key missing: give 'rectangle' or 'polygon'");
-  if (rect) {
-    b.shape = "rectangle";
-    b.polygon = {{x.x, z.x}, {x.z, z.x}, {x.z, z.z}, {x.x, z.z}};
-  } else {
-    b.shape = "polygon";
-    b.polygon = *polygon;
-    const std::string problem = polygon_problem(b.polygon);
-    if (!problem.empty()) r.fail("polygon", problem);
-  }
+  b.polygon = outline.resolve(r);
+  b.shape = outline.rectangle ? "rectangle" : "polygon";
   return b;
 }
 
@@ -385,14 +402,7 @@ MooringSpec read_mooring(MapReader& r) {
 BodySpec read_body(MapReader& r, int index) {
   BodySpec b;
   b.name = r.string("name", fmt::format("body{}", index));
-  std::optional<MapReader> rect = r.map("rectangle");
-  Vec2 x, z;
-  if (rect) {
-    x = read_interval(*rect, "x");
-    z = read_interval(*rect, "z");
-    rect->finish();
-  }
-  std::optional<std::vector<Vec2>> hull = r.optional_points("hull", 3);
+  const OutlineKeys outline = OutlineKeys::read(r, "hull");
   const std::optional<double> density = r.optional_number("density", greater_than(0.0));
   const std::optional<double> mass = r.optional_number("mass", greater_than(0.0));
   const bool has_cog = r.has("center_of_gravity");
@@ -429,13 +439,7 @@ BodySpec read_body(MapReader& r, int index) {
   r.finish();
   if (r.dry_run()) return b;
   b.line = r.line();
-  if (rect && hull) r.fail("hull", "give either 'rectangle' or 'hull', not both");
-  if (!rect && !hull) r.fail("", "required key missing: give 'rectangle' or 'hull'");
-  b.hull = rect ? std::vector<Vec2>{{x.x, z.x}, {x.z, z.x}, {x.z, z.z}, {x.x, z.z}} : *hull;
-  if (hull) {
-    const std::string problem = polygon_problem(b.hull);
-    if (!problem.empty()) r.fail("hull", problem);
-  }
+  b.hull = outline.resolve(r);
   for (int k = 0; k < 3; ++k) {
     if (dofs[k]->mode == "forced" && !forced_given[k])
       r.fail("forced", fmt::format("motion.{} is forced: give forced.{} (amplitude, period)",

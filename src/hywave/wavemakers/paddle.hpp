@@ -2,13 +2,14 @@
 // particles on x = 0 at rest and dummy layers behind it), moving horizontally.
 //
 // The displacement at the calm level is X(t) = (S/2) r(t) sin(omega t), S the stroke, r the
-// cosine ramp of the plunger (plunger.hpp) over ramp_periods. The piston translates by X(t); the
+// cosine ramp of ramped_sine.hpp over ramp_periods. The piston translates by X(t); the
 // flap turns rigidly about its hinge at (0, -l) by theta(t) = atan(X(t) / l), so that its
 // displacement grows linearly from 0 at the hinge to X at the calm level (f(z) = (z + l)/l of
 // linear_theory.hpp, eq. 3). The stroke is given or follows from a target wave height by the
 // Biesel transfer functions (linear_theory.hpp; resolved by the case loader).
 #pragma once
 #include "hywave/io/case.hpp"
+#include "hywave/wavemakers/ramped_sine.hpp"
 #include "hywave/wavemakers/wave_maker.hpp"
 
 namespace hywave::wavemakers {
@@ -16,9 +17,9 @@ namespace hywave::wavemakers {
 class PaddleMotion final : public WaveMaker {
  public:
   explicit PaddleMotion(const WaveMakerSpec& spec);
-  double ramp(double t) const;          ///< r(t) [-]
-  double displacement(double t) const;  ///< X(t) at the calm level [m]
-  double velocity(double t) const;      ///< dX/dt at the calm level [m/s]
+  double ramp(double t) const { return law_.ramp(t); }          ///< r(t) [-]
+  double displacement(double t) const { return law_.value(t); }  ///< X(t) at the calm level [m]
+  double velocity(double t) const { return law_.rate(t); }       ///< dX/dt there [m/s]
   /// Horizontal displacement of the paddle's face at height z from its rest position (linear
   /// sense: X(t) f(z)) [m].
   double displacement_at(double z, double t) const { return shape(z) * displacement(t); }
@@ -33,7 +34,8 @@ class PaddleMotion final : public WaveMaker {
 
  private:
   bool flap_;
-  double half_stroke_, omega_, ramp_time_, hinge_depth_;
+  RampedSine law_;  ///< X(t), amplitude S/2
+  double hinge_depth_;
 };
 
 }  // namespace hywave::wavemakers

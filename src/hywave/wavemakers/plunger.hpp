@@ -1,21 +1,20 @@
 // Vertical motion of the triangular plunger wave maker (seed paper, Fig. 4):
-// z(t) = A r(t) sin(2 pi t / T), with the cosine ramp r(t) = (1 - cos(pi t / t_r)) / 2 for
-// t < t_r = ramp_periods T and r = 1 after, so that position, velocity and acceleration start
-// from zero without a jump in velocity.
+// z(t) = A r(t) sin(2 pi t / T), r the cosine ramp over t_r = ramp_periods T (ramped_sine.hpp).
 #pragma once
 #include "hywave/io/case.hpp"
+#include "hywave/wavemakers/ramped_sine.hpp"
 
 namespace hywave::wavemakers {
 
 class PlungerMotion {
  public:
   explicit PlungerMotion(const WaveMakerSpec& spec);
-  double ramp(double t) const;          ///< r(t) [-]
-  double displacement(double t) const;  ///< z(t) relative to the rest position [m]
-  double velocity(double t) const;      ///< dz/dt [m/s]
+  double ramp(double t) const { return law_.ramp(t); }          ///< r(t) [-]
+  double displacement(double t) const { return law_.value(t); }  ///< z(t) from rest [m]
+  double velocity(double t) const { return law_.rate(t); }       ///< dz/dt [m/s]
 
  private:
-  double amplitude_, omega_, ramp_time_;
+  RampedSine law_;
 };
 
 }  // namespace hywave::wavemakers
