@@ -56,6 +56,28 @@ class ProgressDisplay {
   bool tty_;
 };
 
+/// `s` quoted for a POSIX shell where it needs to be.
+std::string shell_word(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-./=:,+@%") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+/// The command line of this run with --restart added: the same case, overrides and folder.
+std::string resume_command(int argc, char** argv) {
+  std::string cmd;
+  bool has_restart = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    has_restart = has_restart || a == "--restart";
+    cmd += (i ? " " : "") + shell_word(a);
+  }
+  return has_restart ? cmd : cmd + " --restart";
+}
+
 }  // namespace
 
 /// Mass properties of a body and, in a channel, how far it sits from floating equilibrium in
@@ -107,8 +129,13 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
   run->add_option("--set", overrides, "Override a case key: key.path=value (repeatable)");
   bool force = false;
-  run->add_flag("--force", force,
-                "Write into an output folder that holds another case's results or other files");
+  auto* force_flag = run->add_flag(
+      "--force", force, "Write into an output folder that holds another case's results or other files");
+  bool restart = false;
+  run->add_flag("--restart", restart,
+                "Continue the run in OUTDIR from its checkpoint (same case and --set overrides; "
+                "--end-time may be later)")
+      ->excludes(force_flag);
 
   auto* check = app.add_subcommand("check", "Validate a case and print what the run would be");
   // Pictures without ParaView: thin forwards to the repository's plotting scripts.
@@ -173,6 +200,7 @@ int main(int argc, char** argv) {
     ProgressDisplay progress;
     opt.on_progress = [&](const hywave::Progress& p) { progress(p); };
     opt.force = force;
+    opt.restart = restart;
     // Ctrl-C / SIGTERM: the step in progress finishes, the outputs and summary are written whole.
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
@@ -180,7 +208,8 @@ int main(int argc, char** argv) {
     const auto result = hywave::run_case(c, opt);
     progress.finish();
     if (result.interrupted) {
-      std::cerr << "hywave: " << result.message << "\n";
+      std::cerr << "hywave: " << result.message << "; resume with: " << resume_command(argc, argv)
+                << "\n";
       return kExitInterrupted;
     }
     if (!result.completed) {

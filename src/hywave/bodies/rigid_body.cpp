@@ -9,6 +9,7 @@
 
 #include "hywave/errors.hpp"
 #include "hywave/geometry/polygon.hpp"
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/mps/kernel.hpp"
 
 namespace hywave::bodies {
@@ -203,6 +204,32 @@ double RigidBody::deck_water(const ParticleSet& s, double l0) const {
     count += r.z > deck_z_ && r.x >= deck_x0_ && r.x <= deck_x1_;
   }
   return density_ * l0 * l0 * double(count);
+}
+
+void RigidBody::save_state(io::CheckpointWriter& w) const {
+  w.begin_section("body " + spec_.name);
+  for (const Dof3* d : {&q_, &v_, &a_})
+    for (double x : *d) w.f64(x);
+  for (const auto& row : added_mass_)
+    for (double x : row) w.f64(x);
+  w.i64(steps_since_added_mass_);
+  w.vec2(loads_.fluid_force);
+  w.f64(loads_.fluid_moment);
+  w.f64(loads_.mooring_x);
+  w.f64(loads_.mooring_moment);
+}
+
+void RigidBody::load_state(io::CheckpointReader& r) {
+  r.expect_section("body " + spec_.name);
+  for (Dof3* d : {&q_, &v_, &a_})
+    for (double& x : *d) x = r.f64();
+  for (auto& row : added_mass_)
+    for (double& x : row) x = r.f64();
+  steps_since_added_mass_ = r.i64();
+  loads_.fluid_force = r.vec2();
+  loads_.fluid_moment = r.f64();
+  loads_.mooring_x = r.f64();
+  loads_.mooring_moment = r.f64();
 }
 
 }  // namespace hywave::bodies

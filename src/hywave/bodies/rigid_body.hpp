@@ -106,6 +106,12 @@ class RigidBody {
   /// the body frame) and within its length, times rho l0^2 [kg/m].
   double deck_water(const ParticleSet& s, double l0) const;
 
+  /// What the body carries from one step to the next (pose, velocities, the last accelerations,
+  /// loads, the added mass and its age), for a checkpoint (io/checkpoint.hpp). The rest follows
+  /// from the spec and the initial lattice.
+  void save_state(io::CheckpointWriter& w) const;
+  void load_state(io::CheckpointReader& r);
+
  private:
   enum class Mode { Free, Fixed, Forced };
 

@@ -117,6 +117,10 @@ class SteadyFlowHighPass {
   /// After a step: the running means take the step's raw rate and integrated potential.
   void update(std::span<const double> raw_rate, std::span<const double> phi, double dt);
 
+  /// The running means and bins, for a checkpoint (interface_checkpoint.cpp).
+  void save_state(io::CheckpointWriter& w) const;
+  void load_state(io::CheckpointReader& r);
+
  private:
   void push_bin();
   double tau_ = 0.0, window_ = 0.0;
@@ -164,6 +168,12 @@ class HybridInterface {
   double factorization_seconds() const { return bem_->factorization_seconds(); }
   double solve_seconds() const { return solve_s_; }
   double exchange_seconds() const { return exchange_s_; }
+
+  /// Everything the interface carries from one step to the next, for a checkpoint
+  /// (interface_checkpoint.cpp; a member added here that outlives a step goes there too).
+  /// load_state also repeats the last BEM solve, so that velocity_at() answers as before.
+  void save_state(io::CheckpointWriter& w) const;
+  void load_state(io::CheckpointReader& r);
 
  private:
   void build_layout(const ParticleSet& s);

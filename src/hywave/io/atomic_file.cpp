@@ -2,12 +2,15 @@
 #include "hywave/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <iterator>
 #include <stdexcept>
 #include <system_error>
@@ -110,6 +113,36 @@ void write_file_atomic(const std::filesystem::path& p, std::string_view data) {
   fsync_directory(p);
 }
 
+std::size_t remove_stale_temp_files(const std::filesystem::path& dir) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    // "<name>.tmp.<pid>.<n>": the last two dot-separated fields are numbers.
+    const auto dot_n = name.rfind('.');
+    if (dot_n == std::string::npos || dot_n == 0) continue;
+    const auto dot_pid = name.rfind('.', dot_n - 1);
+    if (dot_pid == std::string::npos || dot_pid < 4 ||
+        name.compare(dot_pid - 4, 4, ".tmp") != 0)
+      continue;
+    const std::string pid_text = name.substr(dot_pid + 1, dot_n - dot_pid - 1);
+    const std::string n_text = name.substr(dot_n + 1);
+    auto digits = [](const std::string& s) {
+      return !s.empty() && s.size() < 12 &&
+             std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (!digits(pid_text) || !digits(n_text)) continue;
+    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    // A live process (this one, or another run writing here) may still rename it.
+    if (pid == static_cast<long>(::getpid()) ||
+        ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+      continue;
+    std::error_code rm;
+    if (std::filesystem::remove(e.path(), rm)) ++removed;
+  }
+  return removed;
+}
+
 CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
     : path_(std::move(path)), columns_(std::move(columns)) {
   buffer_ += 't';
@@ -130,6 +163,17 @@ void CsvWriter::add_row(double t, std::span<const double> values) {
   for (double v : values) fmt::format_to(out, ",{}", v);
   buffer_ += '\n';
   ++rows_;
+}
+
+void CsvWriter::resume(std::string text) {
+  const std::size_t header = buffer_.find('\n') + 1;  // "t,<columns>\n"
+  if (text.size() < header || text.compare(0, header, buffer_, 0, header) != 0 ||
+      text.back() != '\n')
+    throw std::invalid_argument(fmt::format(
+        "{}: the text to resume from does not start with the header '{}' or ends mid-line",
+        path_.string(), buffer_.substr(0, header - 1)));
+  rows_ = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) - 1;
+  buffer_ = std::move(text);
 }
 
 void CsvWriter::flush() const { write_file_atomic(path_, buffer_); }

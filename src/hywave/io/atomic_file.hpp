@@ -18,6 +18,12 @@ namespace hywave::io {
 /// path and the system's reason. A symbolic link at `p` is replaced, not followed.
 void write_file_atomic(const std::filesystem::path& p, std::string_view data);
 
+/// Removes from `dir` (not its subfolders) the temporary files "<name>.tmp.<pid>.<n>" that
+/// write_file_atomic leaves behind when its process is killed between creating and renaming
+/// one, where process <pid> no longer runs. Returns how many were removed. Never throws for a
+/// file it cannot remove (a later run tries again).
+std::size_t remove_stale_temp_files(const std::filesystem::path& dir);
+
 /// A CSV time series ("t,<name>,...") kept in memory and written whole with write_file_atomic on
 /// each flush(). Numbers are printed in the shortest form that reads back to the same double.
 /// Column names containing ',', '"', CR or LF are quoted as in RFC 4180.
@@ -28,6 +34,11 @@ class CsvWriter {
 
   /// Append one row. Throws std::invalid_argument when values.size() != columns().size().
   void add_row(double t, std::span<const double> values);
+
+  /// Continue a file of which `text` is what text() held at an earlier point (a restart from a
+  /// checkpoint): its rows are kept and new rows follow them. Throws std::invalid_argument when
+  /// `text` does not begin with this writer's header line or does not end a line.
+  void resume(std::string text);
 
   /// Rewrite the file with every row so far (atomically). Throws IoError.
   void flush() const;

@@ -66,6 +66,9 @@ struct TimeParameters {
   double gravity_ramp = 0.0;
   double settle = 0.0;          ///< settling of the initial lattice before t = 0 [s]
   double settle_damping = 0.0;  ///< its velocity damping time (0: velocity zeroed each step) [s]
+  /// Simulated time between checkpoints (OUTDIR/checkpoint.bin, for `hywave run --restart`);
+  /// 0: only at t = 0, when the run is stopped and when it ends [s]
+  double checkpoint_interval = 1.0;
 };
 
 /// A block of fluid: a closed polygon filled with particles on the lattice.

@@ -155,6 +155,7 @@ void read_time(MapReader& r, TimeParameters& t) {
   t.cfl = r.number("cfl", t.cfl, between(0.0, false, 1.0, true));
   t.output_interval = r.number("output_interval", t.output_interval, greater_than(0.0));
   t.probe_interval = r.number("probe_interval", t.probe_interval, greater_than(0.0));
+  t.checkpoint_interval = r.number("checkpoint_interval", t.checkpoint_interval, at_least(0.0));
   r.finish();
   if (r.dry_run()) return;
   if (t.dt > t.end) {
@@ -815,6 +816,7 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "gravity_ramp", c.time.gravity_ramp);
   emit_number(out, "settle", c.time.settle);
   emit_number(out, "settle_damping", c.time.settle_damping);
+  emit_number(out, "checkpoint_interval", c.time.checkpoint_interval);
   out << YAML::EndMap;
 
   out << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap;

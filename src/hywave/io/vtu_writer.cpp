@@ -205,6 +205,11 @@ void PvdWriter::add_frame(double time, const std::filesystem::path& vtu_file) {
   write_file_atomic(path_, contents());
 }
 
+void PvdWriter::resume(std::vector<Frame> frames) {
+  frames_ = std::move(frames);
+  write_file_atomic(path_, contents());
+}
+
 std::string PvdWriter::contents() const {
   std::string out;
   out.reserve(256 + 80 * frames_.size());

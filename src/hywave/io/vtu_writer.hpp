@@ -36,6 +36,10 @@ class PvdWriter {
   /// directory) holds the frame at `time`, and rewrite the collection. Throws IoError.
   void add_frame(double time, const std::filesystem::path& vtu_file);
 
+  /// Start again from `frames` (those of an earlier point of the run: a restart from a
+  /// checkpoint) and rewrite the collection. Throws IoError.
+  void resume(std::vector<Frame> frames);
+
   /// The collection's text as it is written.
   std::string contents() const;
 

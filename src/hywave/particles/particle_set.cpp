@@ -1,5 +1,9 @@
 #include "hywave/particles/particle_set.hpp"
 
+#include <fmt/format.h>
+
+#include "hywave/io/checkpoint.hpp"
+
 namespace hywave {
 
 namespace {
@@ -43,6 +47,44 @@ void ParticleSet::remove_if(const std::vector<std::uint8_t>& remove) {
   compact(pressure, remove);
   compact(number_density, remove);
   compact(surface, remove);
+}
+
+void ParticleSet::save_state(io::CheckpointWriter& w) const {
+  static_assert(sizeof(Kind) == 1);
+  w.begin_section("particles");
+  w.i64s(id);
+  w.u8s({reinterpret_cast<const std::uint8_t*>(kind.data()), kind.size()});
+  w.i32s(group);
+  w.vec2s(position);
+  w.vec2s(velocity);
+  w.vec2s(acceleration);
+  w.f64s(pressure);
+  w.f64s(number_density);
+  w.u8s(surface);
+}
+
+void ParticleSet::load_state(io::CheckpointReader& r) {
+  r.expect_section("particles");
+  id = r.i64s();
+  const std::vector<std::uint8_t> k = r.u8s();
+  kind.resize(k.size());
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    if (k[i] > static_cast<std::uint8_t>(Kind::Dummy))
+      r.fail(fmt::format("checkpoint holds particle kind {}, which does not exist", k[i]));
+    kind[i] = static_cast<Kind>(k[i]);
+  }
+  group = r.i32s();
+  position = r.vec2s();
+  velocity = r.vec2s();
+  acceleration = r.vec2s();
+  pressure = r.f64s();
+  number_density = r.f64s();
+  surface = r.u8s();
+  const std::size_t n = id.size();
+  if (kind.size() != n || group.size() != n || position.size() != n || velocity.size() != n ||
+      acceleration.size() != n || pressure.size() != n || number_density.size() != n ||
+      surface.size() != n)
+    r.fail("checkpoint holds particle arrays of different sizes");
 }
 
 }  // namespace hywave

@@ -7,6 +7,11 @@
 
 namespace hywave {
 
+namespace io {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace io
+
 /// What a particle is. Fluid particles move with the flow; wall particles sit on a solid surface,
 /// take part in the pressure Poisson equation and carry the wall's velocity; dummy particles fill
 /// the layers behind a wall so that wall and near-wall particles see a full number density
@@ -60,6 +65,11 @@ struct ParticleSet {
 
   /// Remove the particles whose flag is set, keeping the order of the rest.
   void remove_if(const std::vector<std::uint8_t>& remove);
+
+  /// Every array, in its present order (a checkpoint; io/checkpoint.hpp). load_state replaces
+  /// the whole set and throws InputError when the arrays read differ in size.
+  void save_state(io::CheckpointWriter& w) const;
+  void load_state(io::CheckpointReader& r);
 
  private:
   std::vector<std::int64_t> scratch_i64_;

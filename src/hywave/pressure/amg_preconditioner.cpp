@@ -12,10 +12,17 @@
 // still symmetric positive definite, so CG stays valid; it is a weaker preconditioner, so a
 // fresh set-up is made after `reuse` solves, when a solve needs clearly more iterations than the
 // first one after the set-up, or when more than a few rows have joined or left the system.
+//
+// A checkpoint cannot hold hypre's hierarchy itself; it holds the matrix and row keys the
+// hierarchy was set up from, and the counters that decide the next set-up. hypre's set-up is a
+// deterministic function of the matrix (one process, no threads), so the restarted run sets the
+// same hierarchy up again and its solves are the very same as the uninterrupted run's.
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 
+#include "hywave/io/checkpoint.hpp"
+#include "hywave/pressure/csr_matrix.hpp"
 #include "hywave/pressure/preconditioner.hpp"
 
 #ifdef HYWAVE_HAVE_HYPRE
@@ -88,6 +95,48 @@ class HypreAmg final : public Preconditioner {
     solves_since_setup_ = 1;
   }
 
+  void save_state(io::CheckpointWriter& w) const override {
+    w.begin_section("amg");
+    w.i64(solves_since_setup_);
+    w.i64(applies_);
+    w.i64(baseline_applies_);
+    if (solves_since_setup_ == 0) return;  // never set up
+    w.u64(setup_a_.rows);
+    w.bytes(setup_a_.row_start.data(), setup_a_.row_start.size() * sizeof(std::uint32_t));
+    w.bytes(setup_a_.col.data(), setup_a_.col.size() * sizeof(std::uint32_t));
+    w.f64s(setup_a_.val);
+    w.i64s(setup_keys_);
+  }
+
+  void load_state(io::CheckpointReader& r) override {
+    r.expect_section("amg");
+    const auto solves = r.i64(), applies = r.i64(), baseline = r.i64();
+    if (solves > 0) {
+      CsrMatrix a;
+      a.rows = r.u64();
+      if (a.rows > (std::size_t(1) << 40)) r.fail("checkpoint holds an AMG matrix of absurd size");
+      a.row_start.resize(a.rows + 1);
+      r.bytes(a.row_start.data(), a.row_start.size() * sizeof(std::uint32_t));
+      const std::size_t nnz = a.row_start.back();
+      a.col.resize(nnz);
+      r.bytes(a.col.data(), nnz * sizeof(std::uint32_t));
+      a.val = r.f64s();
+      std::vector<std::int64_t> keys = r.i64s();
+      if (a.val.size() != nnz || (!keys.empty() && keys.size() != a.rows))
+        r.fail("checkpoint holds an inconsistent AMG matrix");
+      for (std::size_t i = 0; i < a.rows; ++i)
+        if (a.row_start[i] > a.row_start[i + 1]) r.fail("checkpoint holds an inconsistent AMG matrix");
+      for (std::uint32_t c : a.col)
+        if (c >= a.rows) r.fail("checkpoint holds an inconsistent AMG matrix");
+      full_setup(a, keys);
+    } else {
+      release();
+    }
+    solves_since_setup_ = static_cast<int>(solves);
+    applies_ = applies;
+    baseline_applies_ = baseline;
+  }
+
   void apply(std::span<const double> r, std::span<double> z) override {
     ++applies_;
     if (n_ == 0) return;
@@ -133,6 +182,8 @@ class HypreAmg final : public Preconditioner {
 
   void full_setup(const CsrMatrix& a, std::span<const std::int64_t> keys) {
     release();
+    setup_a_ = a;  // kept for a checkpoint (see the file's comment)
+    setup_keys_.assign(keys.begin(), keys.end());
     mapped_ = false;
     n_ = static_cast<HYPRE_Int>(a.rows);
     old_row_of_key_.clear();
@@ -224,6 +275,8 @@ class HypreAmg final : public Preconditioner {
   HYPRE_Solver amg_ = nullptr;
   std::vector<HYPRE_Int> ncols_, offd_;
   std::vector<HYPRE_BigInt> rows_, cols_;
+  CsrMatrix setup_a_;                     ///< the matrix of the last set-up
+  std::vector<std::int64_t> setup_keys_;  ///< and its row keys
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 // given thread count.
 #include <cmath>
 
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/pressure/solver.hpp"
 #include "hywave/util/parallel.hpp"
 
@@ -15,6 +16,8 @@ class Bicgstab final : public PressureSolver {
  public:
   Bicgstab(double tol, int max_it, std::unique_ptr<Preconditioner> m)
       : tol_(tol), max_it_(max_it), m_(std::move(m)) {}
+  void save_state(io::CheckpointWriter& w) const override { m_->save_state(w); }
+  void load_state(io::CheckpointReader& r) override { m_->load_state(r); }
   std::string name() const override { return "bicgstab_" + m_->name(); }
 
   SolveInfo solve(const LinearOperator& a, std::span<const double> b,

@@ -1,6 +1,8 @@
 // The Jacobi preconditioner (the AMG one, which needs hypre, is in amg_preconditioner.cpp).
 #include "hywave/pressure/preconditioner.hpp"
 
+#include "hywave/io/checkpoint.hpp"
+
 namespace hywave::pressure {
 
 namespace {
@@ -8,6 +10,8 @@ class Jacobi final : public Preconditioner {
  public:
   std::string name() const override { return "jacobi"; }
   void setup(const LinearOperator& a) override { jacobi_inverse(a, inv_diag_); }
+  void save_state(io::CheckpointWriter& w) const override { w.begin_section("jacobi"); }
+  void load_state(io::CheckpointReader& r) override { r.expect_section("jacobi"); }
   void apply(std::span<const double> r, std::span<double> z) override {
     const std::size_t n = inv_diag_.size();
 #pragma omp parallel for schedule(static)

@@ -10,6 +10,11 @@
 
 #include "hywave/pressure/linear_operator.hpp"
 
+namespace hywave::io {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace hywave::io
+
 namespace hywave::pressure {
 
 class Preconditioner {
@@ -21,6 +26,11 @@ class Preconditioner {
   /// symmetric positive definite A, as conjugate gradients need).
   virtual void apply(std::span<const double> r, std::span<double> z) = 0;
   virtual std::string name() const = 0;
+  /// What the preconditioner keeps from one solve for the next (the AMG hierarchy's set-up),
+  /// for a checkpoint (io/checkpoint.hpp): after load_state the next solves go exactly as they
+  /// would have gone after the solve before save_state. Jacobi keeps nothing.
+  virtual void save_state(io::CheckpointWriter& w) const = 0;
+  virtual void load_state(io::CheckpointReader& r) = 0;
 };
 
 /// inv_diag = 1 / diag(A), 1 where the diagonal is not positive: the Jacobi preconditioner's M^-1,

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/util/parallel.hpp"
 
 namespace hywave::pressure {
@@ -30,6 +31,28 @@ class AutoSolver final : public PressureSolver {
     const int k = (a.symmetric() ? 0 : 1) + (amg ? 2 : 0);
     if (!solvers_[k]) solvers_[k] = make_krylov(a.symmetric(), amg, o_);  // AMG starts MPI
     return solvers_[k]->solve(a, b, x);
+  }
+  // Which of the four solvers exist, and the state of each that does; load_state makes them
+  // (making an AMG solver starts MPI, as the solve would have).
+  void save_state(io::CheckpointWriter& w) const override {
+    w.begin_section("auto solver");
+    for (const auto& s : solvers_) {
+      w.boolean(s != nullptr);
+      if (s) s->save_state(w);
+    }
+  }
+  void load_state(io::CheckpointReader& r) override {
+    r.expect_section("auto solver");
+    for (int k = 0; k < 4; ++k) {
+      if (!r.boolean()) {
+        solvers_[k].reset();
+        continue;
+      }
+      if (k >= 2 && !amg_available())
+        r.fail("checkpoint holds an AMG pressure solver; this hywave was built without hypre");
+      if (!solvers_[k]) solvers_[k] = make_krylov(k % 2 == 0, k >= 2, o_);
+      solvers_[k]->load_state(r);
+    }
   }
 
  private:

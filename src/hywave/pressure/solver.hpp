@@ -8,6 +8,11 @@
 #include "hywave/pressure/linear_operator.hpp"
 #include "hywave/pressure/preconditioner.hpp"
 
+namespace hywave::io {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace hywave::io
+
 namespace hywave::pressure {
 
 struct SolveInfo {
@@ -30,6 +35,10 @@ class PressureSolver {
     return solve(CsrOperator(a), b, x);
   }
   virtual std::string name() const = 0;
+  /// The reuse state of the preconditioner(s) (preconditioner.hpp), for a checkpoint; the
+  /// Krylov work vectors are rebuilt by every solve and not saved.
+  virtual void save_state(io::CheckpointWriter& w) const = 0;
+  virtual void load_state(io::CheckpointReader& r) = 0;
 };
 
 /// ||b||; when it is 0 (or A is empty) sets x = 0 and info to converged and returns 0.

@@ -8,6 +8,7 @@
 
 #include "hywave/errors.hpp"
 #include "hywave/geometry/lattice.hpp"
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/mps/stages.hpp"
 
 namespace hywave {
@@ -278,6 +279,48 @@ StepReport MpsSimulation::advance(double dt) {
   last_dt_ = dt;
   rep.lost = remove_lost_particles();
   return rep;
+}
+
+void MpsSimulation::save_state(io::CheckpointWriter& w) const {
+  w.begin_section("simulation");
+  w.f64(time_);
+  w.f64(gravity_);
+  w.i64(steps_);
+  w.f64(last_dt_);  // the 5% growth limit of next_dt
+  w.boolean(rebuild_);
+  w.u64(lost_total_);
+  w.bytes(&times_, sizeof times_);
+  // The neighbour list is a function of the positions it was built from (neighbor_list.hpp), so
+  // those positions restore it exactly; so do the skin test and the next reordering.
+  w.vec2s(built_at_);
+  particles_.save_state(w);
+  w.u64(bodies_.size());
+  for (const bodies::RigidBody& b : bodies_) b.save_state(w);
+  w.boolean(interface_ != nullptr);
+  if (interface_) interface_->save_state(w);
+  solver_->save_state(w);
+}
+
+void MpsSimulation::load_state(io::CheckpointReader& r) {
+  r.expect_section("simulation");
+  time_ = r.f64();
+  gravity_ = r.f64();
+  steps_ = r.i64();
+  last_dt_ = r.f64();
+  rebuild_ = r.boolean();
+  lost_total_ = r.u64();
+  r.bytes(&times_, sizeof times_);
+  built_at_ = r.vec2s();
+  particles_.load_state(r);
+  if (!rebuild_ && built_at_.size() != particles_.size())
+    r.fail("checkpoint holds a neighbour-list build of another particle count");
+  if (r.u64() != bodies_.size()) r.fail("checkpoint holds another number of bodies than the case");
+  for (bodies::RigidBody& b : bodies_) b.load_state(r);
+  if (r.boolean() != (interface_ != nullptr))
+    r.fail("checkpoint and case differ in whether the run is hybrid");
+  if (interface_) interface_->load_state(r);
+  solver_->load_state(r);
+  if (!rebuild_) neighbors_.build(built_at_, cutoff_);  // the list the next step would use
 }
 
 std::size_t MpsSimulation::remove_lost_particles() {

@@ -69,6 +69,15 @@ class MpsSimulation {
   /// Fluid particles are lost when they leave this box [m].
   const LimitParameters& domain() const { return domain_; }
 
+  /// Everything that carries over from one step to the next, in a fixed order: clock, step
+  /// count, time-step controller, neighbour-list build, phase timers, the particles in their
+  /// present order, the bodies, the MPS/BEM interface and the pressure solver's reuse state
+  /// (io/checkpoint.hpp). A simulation built from the same case and given load_state continues
+  /// bit for bit as this one would (at the same thread count). Call between steps.
+  void save_state(io::CheckpointWriter& w) const;
+  /// Throws InputError when the checkpoint does not fit this simulation's case.
+  void load_state(io::CheckpointReader& r);
+
  private:
   void refresh_neighbors();
   void move_solids(double dt);

@@ -4,11 +4,14 @@
 #include <omp.h>
 
 #include <chrono>
-#include <fstream>
 #include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "hywave/errors.hpp"
 #include "hywave/io/atomic_file.hpp"
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/io/json.hpp"
 #include "hywave/io/vtu_writer.hpp"
@@ -126,19 +129,122 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
                                      previous, c.name));
 }
 
+std::string checkpoint_case_text(const Case& c) {
+  Case k = c;
+  k.time.end = 0.0;
+  k.threads = 0;
+  k.time.checkpoint_interval = 0.0;
+  return resolved_case_yaml(k);
+}
+
+namespace {
+
+/// The resolved case texts of a checkpoint and of the case given, and where they first differ.
+std::string case_difference(const std::string& saved, const std::string& now) {
+  std::istringstream a(saved), b(now);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool ha = static_cast<bool>(std::getline(a, la)), hb = static_cast<bool>(std::getline(b, lb));
+    if (!ha && !hb) return "";
+    if (!ha) la = "(end)";
+    if (!hb) lb = "(end)";
+    if (la != lb)
+      return fmt::format("line {} of the resolved case is '{}' in the checkpoint and '{}' now", line,
+                         la, lb);
+  }
+}
+
+/// Where the run stands between steps, apart from the simulation itself: the output schedule,
+/// the frame count and the statistics behind summary.json.
+struct RunCounters {
+  std::int64_t frame = 0;  ///< frames written
+  double next_frame = 0.0, next_probe = 0.0, next_checkpoint = 0.0;  ///< [s]
+  RunStats stats;
+};
+
+/// The first part of a checkpoint: enough to refuse a restart before anything is built.
+struct CheckpointHead {
+  std::string case_text;
+  double time = 0.0;  ///< [s]
+  long steps = 0;
+};
+
+CheckpointHead read_head(io::CheckpointReader& r) {
+  r.expect_section("run");
+  CheckpointHead h;
+  h.case_text = r.string();
+  h.time = r.f64();
+  h.steps = r.i64();
+  return h;
+}
+
+/// A CSV file of the run as the checkpoint left it: its first `size` bytes, of hash `hash`. The
+/// files only ever grow by rows between flushes (CsvWriter rewrites the whole file each time),
+/// and the checkpoint is written after they are flushed, so whatever happened to the run after
+/// the checkpoint (killed, stopped, went on), the file on disk still begins with those bytes.
+/// Keeping the length and hash instead of the text keeps the checkpoint's size independent of
+/// the run's length.
+std::string csv_at_checkpoint(io::CheckpointReader& r, const std::filesystem::path& dir,
+                              const io::CsvWriter& w) {
+  const std::string name = r.string();
+  const std::uint64_t size = r.u64(), hash = r.u64();
+  if (name != w.path().filename().string())
+    r.fail(fmt::format("checkpoint names the output file '{}' where '{}' was expected", name,
+                       w.path().filename().string()));
+  std::ifstream in(dir / name, std::ios::binary);
+  std::stringstream ss;
+  if (in) ss << in.rdbuf();
+  std::string text = std::move(ss).str();
+  if (text.size() < size)
+    throw InputError((dir / name).string(), 0, "",
+                     fmt::format("holds {} bytes, fewer than the {} it had at the checkpoint; the "
+                                 "output folder was changed after the run, so it cannot be "
+                                 "restarted (run it afresh without --restart)",
+                                 text.size(), size));
+  text.resize(size);
+  if (io::fnv1a64(text) != hash)
+    throw InputError((dir / name).string(), 0, "",
+                     "differs from what it held at the checkpoint; the output folder was changed "
+                     "after the run, so it cannot be restarted (run it afresh without --restart)");
+  return text;
+}
+
+}  // namespace
+
 RunResult run_case(const Case& c, const RunOptions& options) {
   if (c.threads > 0) omp_set_num_threads(c.threads);
-  check_output_folder(c, options.outdir, options.force);
+  const auto& out = options.outdir;
+  const std::filesystem::path checkpoint_file = out / kCheckpointFile;
+  const double t_end = c.time.end;
+  const double eps = 1e-9 * std::max(1.0, t_end);
+
+  // A restart is refused, before anything is built or written, unless the folder holds a whole
+  // checkpoint of this very case short of the end time; the folder is then this case's own.
+  std::optional<io::CheckpointReader> checkpoint;
+  if (options.restart) {
+    std::error_code ec;
+    if (!std::filesystem::exists(checkpoint_file, ec))
+      throw InputError(checkpoint_file.string(), 0, "",
+                       "no checkpoint to restart from; run without --restart to start afresh");
+    checkpoint = io::read_checkpoint_file(checkpoint_file);
+    const CheckpointHead head = read_head(*checkpoint);
+    const std::string diff = case_difference(head.case_text, checkpoint_case_text(c));
+    if (!diff.empty())
+      throw InputError(checkpoint_file.string(), 0, "",
+                       "the checkpoint is of another case than the one given (" + diff +
+                           "); restart with the case, --set overrides and options of the "
+                           "interrupted run (only --end-time and --threads may change)");
+    if (head.time >= t_end - eps)
+      throw InputError(checkpoint_file.string(), 0, "",
+                       fmt::format("the checkpoint is at t = {:.9g} s (step {}), not before "
+                                   "time.end = {:.9g} s: nothing to continue; give a later "
+                                   "--end-time to extend the run",
+                                   head.time, head.steps, t_end));
+  } else {
+    check_output_folder(c, out, options.force);
+  }
   MpsSimulation sim(c);  // may throw InputError before anything is written
   const probes::ProbeSet probe_set(probes::case_probes(c), sim.reference());
-
-  const auto& out = options.outdir;
-  std::error_code ec;
-  std::filesystem::create_directories(out / "frames", ec);
-  if (ec)
-    throw IoError(fmt::format("{}: cannot create output folder: {}", out.string(), ec.message()));
-  io::write_file_atomic(out / "case.yaml", resolved_case_yaml(c));
-  io::write_file_atomic(out / "probes.json", probe_set.definitions_json());
 
   io::CsvWriter probe_csv(out / "probes.csv", probe_set.names());
   io::PvdWriter pvd(out / "particles.pvd");
@@ -149,42 +255,99 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                                                     std::vector<std::string>{"x", "phi", "u", "w"});
   // Rigid bodies: one row per body and probe sample (bodies/rigid_body.hpp for the signs).
   std::unique_ptr<io::CsvWriter> bodies_csv;
-  if (!sim.bodies().empty()) {
+  if (!sim.bodies().empty())
     bodies_csv = std::make_unique<io::CsvWriter>(
         out / "bodies.csv",
         std::vector<std::string>{"body", "x", "z", "theta", "u", "w", "omega", "fx", "fz", "my",
                                  "mooring_fx", "deck_water"});
+  // Every CSV of the run, in the checkpoint's order.
+  std::vector<io::CsvWriter*> csvs{&probe_csv};
+  if (interface_csv) csvs.push_back(interface_csv.get());
+  if (bodies_csv) csvs.push_back(bodies_csv.get());
+
+  RunCounters k;
+  k.next_frame = c.time.output_interval;
+  k.next_probe = c.time.probe_interval;
+  k.next_checkpoint = c.time.checkpoint_interval;
+  std::vector<io::PvdWriter::Frame> pvd_frames;
+  std::vector<std::string> csv_texts;
+  if (checkpoint) {
+    // The rest of the checkpoint, checked whole before the folder is touched.
+    io::CheckpointReader& r = *checkpoint;
+    r.expect_section("counters");
+    k.frame = r.i64();
+    k.next_frame = r.f64();
+    k.next_probe = r.f64();
+    k.next_checkpoint = r.f64();
+    r.bytes(&k.stats, sizeof k.stats);
+    r.expect_section("outputs");
+    const std::uint64_t n_frames = r.u64();
+    for (std::uint64_t f = 0; f < n_frames; ++f) {
+      io::PvdWriter::Frame fr;
+      fr.time = r.f64();
+      fr.file = r.string();
+      pvd_frames.push_back(std::move(fr));
+    }
+    if (r.u64() != csvs.size()) r.fail("checkpoint holds another set of CSV outputs than the case");
+    for (io::CsvWriter* w : csvs) csv_texts.push_back(csv_at_checkpoint(r, out, *w));
+    sim.load_state(r);
+    r.expect_end();
+  }
+  // Only the checkpoint of this run may stand in the folder: an older one would not match the
+  // outputs a fresh run writes over it.
+  std::error_code ec;
+  if (!checkpoint) std::filesystem::remove(checkpoint_file, ec);
+  std::filesystem::create_directories(out / "frames", ec);
+  if (ec)
+    throw IoError(fmt::format("{}: cannot create output folder: {}", out.string(), ec.message()));
+  // Temporary files of a run killed while writing (io/atomic_file.hpp).
+  io::remove_stale_temp_files(out);
+  io::remove_stale_temp_files(out / "frames");
+  io::write_file_atomic(out / "case.yaml", resolved_case_yaml(c));
+  io::write_file_atomic(out / "probes.json", probe_set.definitions_json());
+  if (!sim.bodies().empty()) {
     io::JsonObject names;  // keyed by the body column of bodies.csv
-    for (std::size_t k = 0; k < sim.bodies().size(); ++k) {
-      const auto& b = sim.bodies()[k];
+    for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+      const auto& body = sim.bodies()[b];
       io::JsonObject o;
-      o.add("name", b.spec().name)
-          .add("mass", b.spec().mass)
-          .add("inertia", b.spec().inertia)
-          .add("x_g", b.spec().center_of_gravity.x)
-          .add("z_g", b.spec().center_of_gravity.z);
-      names.add(std::to_string(k), std::move(o));
+      o.add("name", body.spec().name)
+          .add("mass", body.spec().mass)
+          .add("inertia", body.spec().inertia)
+          .add("x_g", body.spec().center_of_gravity.x)
+          .add("z_g", body.spec().center_of_gravity.z);
+      names.add(std::to_string(b), std::move(o));
     }
     io::JsonObject o;
     o.add("bodies", std::move(names));
     io::write_json_file(out / "bodies.json", o);
   }
+  if (checkpoint) {
+    // Back to the outputs of the checkpoint: rows and frames written after it are dropped (the
+    // continued run writes them again, the same).
+    for (std::size_t i = 0; i < csvs.size(); ++i) {
+      csvs[i]->resume(std::move(csv_texts[i]));
+      csvs[i]->flush();
+    }
+    pvd.resume(std::move(pvd_frames));
+    checkpoint.reset();
+  }
+
   std::vector<double> values;
-  RunStats st;
+  RunStats& st = k.stats;
+  const double wall_before = st.wall_s;  // of the runs this one continues
   const auto t_start = Clock::now();
-  int frame = 0;
 
   auto write_frame = [&] {
     const auto t0 = Clock::now();
-    const std::string name = fmt::format("frames/particles_{:06d}.vtu", frame++);
+    const std::string name = fmt::format("frames/particles_{:06d}.vtu", k.frame++);
     io::write_vtu(out / name, sim.particles(), sim.time());
     pvd.add_frame(sim.time(), out / name);
     probe_csv.flush();
     if (bodies_csv) bodies_csv->flush();
     if (const auto* in = sim.hybrid_interface()) {
-      for (std::size_t k = 0; k < in->node_x().size(); ++k) {
-        const Vec2 v = in->velocity_at(in->node_x()[k]);
-        const double row[4] = {in->node_x()[k], in->node_phi(k), v.x, v.z};
+      for (std::size_t n = 0; n < in->node_x().size(); ++n) {
+        const Vec2 v = in->velocity_at(in->node_x()[n]);
+        const double row[4] = {in->node_x()[n], in->node_phi(n), v.x, v.z};
         interface_csv->add_row(sim.time(), row);
       }
       interface_csv->flush();
@@ -214,18 +377,53 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     }
     sim.phase_times().output += seconds_since(t0);
   };
+  // The CSVs are flushed first, so that the files on disk begin with what the checkpoint
+  // records of them (csv_at_checkpoint).
+  auto write_checkpoint = [&] {
+    const auto t0 = Clock::now();
+    for (io::CsvWriter* w : csvs) w->flush();
+    st.wall_s = wall_before + seconds_since(t_start);
+    io::CheckpointWriter w;
+    w.begin_section("run");
+    w.string(checkpoint_case_text(c));
+    w.f64(sim.time());
+    w.i64(sim.steps());
+    w.begin_section("counters");
+    w.i64(k.frame);
+    w.f64(k.next_frame);
+    w.f64(k.next_probe);
+    w.f64(k.next_checkpoint);
+    w.bytes(&st, sizeof st);
+    w.begin_section("outputs");
+    w.u64(pvd.frames().size());
+    for (const auto& f : pvd.frames()) {
+      w.f64(f.time);
+      w.string(f.file);
+    }
+    w.u64(csvs.size());
+    for (const io::CsvWriter* csv : csvs) {
+      w.string(csv->path().filename().string());
+      w.u64(csv->text().size());
+      w.u64(io::fnv1a64(csv->text()));
+    }
+    sim.save_state(w);
+    io::write_checkpoint_file(checkpoint_file, w);
+    sim.phase_times().output += seconds_since(t0);
+  };
   auto write_summary = [&](const std::string& status, const std::string& message) {
-    st.wall_s = seconds_since(t_start);
+    st.wall_s = wall_before + seconds_since(t_start);
     io::write_json_file(out / "summary.json", summary_json(c, sim, st, status, message));
   };
 
-  const double t_end = c.time.end;
-  const double eps = 1e-9 * std::max(1.0, t_end);
-  double next_frame = c.time.output_interval, next_probe = c.time.probe_interval;
+  const long steps_before = sim.steps();
+  const double time_before = sim.time();
   try {
-    if (c.time.settle > 0.0) sim.settle(c.time.settle, c.time.settle_damping);  // before t = 0
-    sample_probes();
-    write_frame();
+    if (!options.restart) {
+      if (c.time.settle > 0.0) sim.settle(c.time.settle, c.time.settle_damping);  // before t = 0
+      sample_probes();
+      write_frame();
+      write_checkpoint();  // a run killed from here on can be restarted
+    }
     while (sim.time() < t_end - eps) {
       const double dt = std::min(sim.next_dt(), std::max(t_end - sim.time(), 1e-12));
       const StepReport rep = sim.advance(dt);
@@ -238,15 +436,20 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         st.ppe_worst_residual = std::max(st.ppe_worst_residual, rep.ppe_residual);
       }
       const bool last = sim.time() >= t_end - eps;
-      if (sim.time() >= next_probe - eps || last) {
+      if (sim.time() >= k.next_probe - eps || last) {
         sample_probes();
-        while (next_probe <= sim.time() + eps) next_probe += c.time.probe_interval;
+        while (k.next_probe <= sim.time() + eps) k.next_probe += c.time.probe_interval;
       }
       bool framed = false;
-      if (sim.time() >= next_frame - eps || last) {
+      if (sim.time() >= k.next_frame - eps || last) {
         write_frame();
         framed = true;
-        while (next_frame <= sim.time() + eps) next_frame += c.time.output_interval;
+        while (k.next_frame <= sim.time() + eps) k.next_frame += c.time.output_interval;
+      }
+      const double ci = c.time.checkpoint_interval;
+      if (ci > 0.0 && !last && sim.time() >= k.next_checkpoint - eps) {
+        while (k.next_checkpoint <= sim.time() + eps) k.next_checkpoint += ci;
+        write_checkpoint();
       }
       if (options.on_progress) {
         Progress pr;
@@ -255,16 +458,21 @@ RunResult run_case(const Case& c, const RunOptions& options) {
         pr.steps = sim.steps();
         pr.particles = sim.particles().size();
         pr.ppe_iterations = rep.ppe_iterations;
-        const double wall = seconds_since(t_start);
-        pr.seconds_per_step = wall / double(sim.steps());
-        pr.eta_seconds = sim.time() > 0 ? wall * (t_end - sim.time()) / sim.time() : 0.0;
+        const double wall = seconds_since(t_start);  // of this process, over its own steps
+        pr.seconds_per_step = wall / double(std::max(1L, sim.steps() - steps_before));
+        const double done = sim.time() - time_before;
+        pr.eta_seconds = done > 0 ? wall * (t_end - sim.time()) / done : 0.0;
         pr.output_frame = framed;
         options.on_progress(pr);
       }
-      if (options.stop_requested && options.stop_requested() && sim.time() < t_end - eps) {
-        if (!framed) write_frame();  // the state reached, whole
+      if (options.stop_requested && options.stop_requested() && !last) {
+        // The checkpoint first, then a frame of the state reached for the user to look at; a
+        // restart returns to the checkpoint's outputs, so that frame does not count there.
+        write_checkpoint();
+        if (!framed) write_frame();
         const std::string msg = fmt::format(
-            "interrupted at t = {:.6g} s (step {}); the outputs up to then are complete in {}",
+            "interrupted at t = {:.6g} s (step {}); the outputs up to then are complete in {} "
+            "and a checkpoint is written to continue from",
             sim.time(), sim.steps(), out.string());
         write_summary("interrupted", msg);
         RunResult res{false, msg, out / "summary.json"};
@@ -282,6 +490,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     write_summary("failed", e.what());
     return {false, e.what(), out / "summary.json"};
   }
+  write_checkpoint();  // lets --restart with a later --end-time extend the run
   const std::string msg =
       st.ppe_unconverged
           ? fmt::format(

@@ -28,7 +28,20 @@ struct RunOptions {
   std::function<bool()> stop_requested;
   /// Write into an output folder that holds another case's results (or other files).
   bool force = false;
+  /// Continue the run in `outdir` from its checkpoint (kCheckpointFile) instead of starting it:
+  /// the case must be the one the checkpoint was written by (time.end, threads and
+  /// time.checkpoint_interval may differ; end later than the checkpoint), else InputError.
+  /// The folder is then this case's own, so `force` plays no part.
+  bool restart = false;
 };
+
+/// The checkpoint in an output folder: the latest state of the run, replaced atomically at
+/// t = 0, every time.checkpoint_interval, when the run is stopped and when it ends.
+inline constexpr const char* kCheckpointFile = "checkpoint.bin";
+
+/// The case as a checkpoint records it, to tell whether a restart continues the same run: the
+/// resolved case with time.end, threads and time.checkpoint_interval blanked out.
+std::string checkpoint_case_text(const Case& c);
 
 struct RunResult {
   bool completed = false;
@@ -44,6 +57,9 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
 /// Validated case in, results on disk. The simulation is built before anything is written, so
 /// geometry errors (InputError) leave the output folder untouched; a simulation that fails
 /// (SimulationError) still writes summary.json with status "failed" and returns completed=false.
+/// A run continued with options.restart writes the same bytes into every output (CSV, frames,
+/// collection, JSON but for the wall-clock timings of summary.json) as the uninterrupted run,
+/// at the same thread count: the checkpoint holds all state that outlives a step.
 RunResult run_case(const Case& c, const RunOptions& options);
 
 /// Summary of what `hywave check` prints: particle counts, reference values, first time step and
