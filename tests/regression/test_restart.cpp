@@ -1,0 +1,467 @@
+// Restart and crash safety end to end: a run stopped and continued with --restart writes the
+// same bytes as one never stopped (at 1 and 2 threads); runs killed with SIGKILL at seeded
+// pseudo-random moments leave only whole files and continue to the same outputs; restarts that
+// cannot continue are refused with exit code 2 and a message, writing nothing.
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <fmt/format.h>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "hywave/errors.hpp"
+#include "hywave/io/case_loader.hpp"
+#include "hywave/io/checkpoint.hpp"
+#include "hywave/stepper/runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace hywave;
+
+namespace {
+
+// The smallest hybrid channel that has every kind of state: plunger, absorber, a moored floating
+// box, gauges, the AMG pressure solver reusing its hierarchy, checkpoints every 0.1 s. 300 steps
+// of 1 ms, about 2.5 s on one thread.
+const char* kChannelCase =
+    "name: restart_channel\n"
+    "spacing: 0.02\n"
+    "mps: {pressure_gradient: corrected_minimum}\n"
+    "time: {end: 0.3, dt_max: 1.0e-3, output_interval: 0.05, probe_interval: 0.01,\n"
+    "       checkpoint_interval: 0.1}\n"
+    "pressure: {amg_min_rows: 200, amg_reuse: 8}\n"
+    "geometry: {channel: {length: 2.0, depth: 0.5, wall_height: 0.15}}\n"
+    "hybrid: true\n"
+    "interface: {depth: 0.15}\n"
+    "wavemaker: {type: plunger, period: 0.8, amplitude: 0.02, ramp_periods: 1, draft: 0.08,\n"
+    "            width: 0.3, top: 0.1}\n"
+    "absorber: {length: 0.5}\n"
+    "gauges: {from: 0.5, to: 1.5, step: 0.25}\n"
+    "bodies:\n"
+    "  - name: box\n"
+    "    rectangle: {x: [1.0, 1.2], z: [-0.06, 0.04]}\n"
+    "    density: 600\n"
+    "    added_mass_interval: 20\n"
+    "    moorings: [{attachment: [1.0, 0.0], anchor: [0.6, 0.0], stiffness: 20, pretension: 2}]\n";
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("hywave_restart_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string write_case(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+/// Every file under `dir`, by path relative to it.
+std::map<std::string, std::string> folder_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read(e.path());
+  return files;
+}
+
+/// summary.json without its wall-clock timings (wall_time_s, us_per_particle_step, phases_s).
+std::string without_timings(const std::string& summary) {
+  std::istringstream in(summary);
+  std::string out;
+  bool in_phases = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("\"phases_s\"") != std::string::npos) in_phases = true;
+    const bool skip = in_phases || line.find("\"wall_time_s\"") != std::string::npos ||
+                      line.find("\"us_per_particle_step\"") != std::string::npos;
+    if (in_phases && line.find('}') != std::string::npos) in_phases = false;
+    if (!skip) out += line + "\n";
+  }
+  return out;
+}
+
+/// The outputs of `got` are those of `ref`, byte for byte: the same files, every one the same
+/// but checkpoint.bin (its phase timers) and summary.json (compared without timings).
+void expect_same_outputs(const fs::path& ref, const fs::path& got) {
+  const auto a = folder_files(ref), b = folder_files(got);
+  std::vector<std::string> names_a, names_b;
+  for (const auto& [n, _] : a) names_a.push_back(n);
+  for (const auto& [n, _] : b) names_b.push_back(n);
+  ASSERT_EQ(names_a, names_b) << "the two folders hold other files";
+  int compared = 0;
+  for (const auto& [name, text] : a) {
+    if (name == kCheckpointFile) continue;
+    if (name == "summary.json") {
+      EXPECT_EQ(without_timings(text), without_timings(b.at(name)));
+      EXPECT_NE(text.find("\"status\": \"completed\""), std::string::npos);
+      continue;
+    }
+    EXPECT_TRUE(text == b.at(name)) << name << " differs (" << text.size() << " against "
+                                    << b.at(name).size() << " bytes)";
+    ++compared;
+  }
+  // case.yaml, probes.json, bodies.json, probes.csv, bodies.csv, interface.csv, particles.pvd
+  // and the 7 frames.
+  EXPECT_EQ(compared, 14);
+}
+
+}  // namespace
+
+// In-process: stopped (as by Ctrl-C, after a chosen step) twice, once before the first periodic
+// checkpoint and once between two, and continued each time; at 1 and at 2 threads.
+class RestartIdentity : public ::testing::TestWithParam<int> {};
+
+TEST_P(RestartIdentity, StoppedAndContinuedRunWritesTheSameBytes) {
+  const int threads = GetParam();
+  const fs::path dir = temp_dir("identity_" + std::to_string(threads));
+  const Case c = load_case_from_string(kChannelCase, "restart_channel.yaml",
+                                       {"threads=" + std::to_string(threads)});
+  RunOptions ref;
+  ref.outdir = dir / "uninterrupted";
+  ASSERT_TRUE(run_case(c, ref).completed);
+
+  long steps = 0, stop_at = 0;
+  RunOptions o;
+  o.outdir = dir / "continued";
+  o.on_progress = [&](const Progress& p) { steps = p.steps; };
+  o.stop_requested = [&] { return steps == stop_at; };
+  stop_at = 37;
+  RunResult r = run_case(c, o);
+  ASSERT_TRUE(r.interrupted) << r.message;
+  EXPECT_NE(r.message.find("interrupted at t = 0.037 s (step 37)"), std::string::npos)
+      << r.message;
+  EXPECT_NE(read(o.outdir / "summary.json").find("\"status\": \"interrupted\""),
+            std::string::npos);
+  o.restart = true;
+  stop_at = 230;
+  r = run_case(c, o);
+  ASSERT_TRUE(r.interrupted) << r.message;
+  EXPECT_NE(r.message.find("(step 230)"), std::string::npos) << r.message;
+  stop_at = -1;
+  r = run_case(c, o);
+  ASSERT_TRUE(r.completed) << r.message;
+  expect_same_outputs(ref.outdir, o.outdir);
+  omp_set_num_threads(1);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, RestartIdentity, ::testing::Values(1, 2));
+
+namespace {
+
+/// A JSON text's syntax (RFC 8259), enough to tell a whole file from a torn one.
+class JsonCheck {
+ public:
+  explicit JsonCheck(const std::string& s) : s_(s) {}
+  bool whole() {
+    ws();
+    if (!value()) return false;
+    ws();
+    return i_ == s_.size();
+  }
+
+ private:
+  void ws() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool eat(char c) {
+    ws();
+    if (i_ < s_.size() && s_[i_] == c) return ++i_, true;
+    return false;
+  }
+  bool string() {
+    if (!eat('"')) return false;
+    while (i_ < s_.size() && s_[i_] != '"') i_ += s_[i_] == '\\' ? 2 : 1;
+    return i_ < s_.size() && s_[i_++] == '"';
+  }
+  bool value() {
+    ws();
+    if (i_ >= s_.size()) return false;
+    const char c = s_[i_];
+    if (c == '{' || c == '[') {
+      ++i_;
+      const char close = c == '{' ? '}' : ']';
+      if (eat(close)) return true;
+      do {
+        if (c == '{' && !(string() && eat(':'))) return false;
+        if (!value()) return false;
+      } while (eat(','));
+      return eat(close);
+    }
+    if (c == '"') return string();
+    for (const char* word : {"true", "false", "null"})
+      if (s_.compare(i_, std::strlen(word), word) == 0) return i_ += std::strlen(word), true;
+    const std::size_t start = i_;
+    while (i_ < s_.size() && std::strchr("+-0123456789.eE", s_[i_])) ++i_;
+    return i_ > start;
+  }
+  const std::string& s_;
+  std::size_t i_ = 0;
+};
+
+/// Every file of a run's folder is whole: CSV lines all have the header's column count and end
+/// with a newline, JSON parses, VTU/PVD end with their closing tag, case.yaml loads, the
+/// checkpoint passes its own checks. Temporary files of an interrupted atomic write may stand
+/// beside them (the next run removes them); their number is returned.
+int expect_whole_files(const fs::path& dir) {
+  int temps = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path p = e.path();
+    const std::string name = p.filename().string(), text = read(p);
+    if (name.find(".tmp.") != std::string::npos) {
+      ++temps;
+      continue;
+    }
+    const std::string ext = p.extension().string();
+    if (ext == ".csv") {
+      if (text.empty() || text.back() != '\n') {
+        ADD_FAILURE() << p << " is empty or ends mid-line";
+        continue;
+      }
+      std::istringstream lines(text);
+      std::string line;
+      std::getline(lines, line);
+      const auto columns = std::count(line.begin(), line.end(), ',');
+      int bad = 0;
+      for (int n = 2; std::getline(lines, line); ++n)
+        if (std::count(line.begin(), line.end(), ',') != columns && bad++ == 0)
+          ADD_FAILURE() << p << " line " << n << " has another column count than the header";
+    } else if (ext == ".json") {
+      EXPECT_TRUE(JsonCheck(text).whole()) << p << " is not whole JSON";
+    } else if (ext == ".vtu" || ext == ".pvd") {
+      EXPECT_EQ(text.rfind("<?xml", 0), 0u) << p;
+      EXPECT_TRUE(text.size() > 11 && text.compare(text.size() - 11, 11, "</VTKFile>\n") == 0)
+          << p << " lacks its closing tag";
+    } else if (name == "case.yaml") {
+      EXPECT_NO_THROW(load_case(p.string())) << p;
+    } else if (name == kCheckpointFile) {
+      EXPECT_NO_THROW(io::read_checkpoint_file(p)) << p;
+    } else if (name != "log.txt") {
+      ADD_FAILURE() << "unexpected file " << p;
+    }
+  }
+  return temps;
+}
+
+/// Starts `hywave run` on its own (output to `log`), single-threaded.
+pid_t launch(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string("exec env OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " +
+                          args + " > " + log.string() + " 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_status(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+}  // namespace
+
+// The hywave program killed with SIGKILL at seeded pseudo-random moments, after a first stop by
+// SIGTERM: after every kill each file is whole; --restart goes on from the last checkpoint (or,
+// killed before the first one, is refused and the run starts afresh), and the final outputs are
+// those of the run that was never interrupted.
+TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOutputs) {
+  const fs::path dir = temp_dir("kill");
+  std::string text = kChannelCase;
+  text.replace(text.find("checkpoint_interval: 0.1"), 24, "checkpoint_interval: 0.05");
+  const std::string c = write_case(dir, "channel.yaml", text);
+  const fs::path ref = dir / "uninterrupted", out = dir / "killed", log = dir / "log.txt";
+  int status = wait_status(launch(c + " -o " + ref.string(), log));
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
+
+  // SIGTERM once the run is stepping: exit 130 and a line saying how to resume.
+  pid_t pid = launch(c + " -o " + out.string(), log);
+  for (int k = 0; k < 400 && !fs::exists(out / "frames" / "particles_000001.vtu"); ++k)
+    usleep(10000);
+  kill(pid, SIGTERM);
+  status = wait_status(pid);
+  ASSERT_TRUE(WIFEXITED(status)) << read(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read(log);
+  const std::string stop = read(log);
+  EXPECT_NE(stop.find("; resume with: " + std::string(HYWAVE_CLI) + " run " + c + " -o " +
+                      out.string() + " --restart\n"),
+            std::string::npos)
+      << stop;
+  EXPECT_EQ(expect_whole_files(out), 0);
+
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> moment(0.05, 1.5);  // after the launch [s]
+  int kills = 0, refused = 0;
+  std::string moments;
+  for (int round = 0; round < 6; ++round) {
+    const bool resumable = fs::exists(out / kCheckpointFile);
+    if (!resumable) {
+      // Killed before its first checkpoint: nothing to restart from, said so; start afresh.
+      status = wait_status(launch(c + " -o " + out.string() + " --restart", log));
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << read(log);
+      EXPECT_NE(read(log).find("no checkpoint to restart from"), std::string::npos) << read(log);
+      ++refused;
+    }
+    const double wait_s = moment(rng);
+    pid = launch(c + " -o " + out.string() + (resumable ? " --restart" : ""), log);
+    std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+    kill(pid, SIGKILL);
+    status = wait_status(pid);
+    if (WIFEXITED(status)) {  // it finished first
+      ASSERT_EQ(WEXITSTATUS(status), 0) << read(log);
+      moments += fmt::format(" {:.3f} s (finished first)", wait_s);
+      break;
+    }
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    ++kills;
+    moments += fmt::format(" {:.3f} s", wait_s);
+    const int temps = expect_whole_files(out);
+    if (temps) moments += fmt::format(" ({} temporary file(s) left)", temps);
+  }
+  std::printf("SIGKILL after:%s; %d kills, %d restarts refused for want of a checkpoint\n",
+              moments.c_str(), kills, refused);
+  EXPECT_GE(kills, 3);
+  // On to the end, from wherever the last kill left it.
+  status = wait_status(launch(c + " -o " + out.string() + " --restart", log));
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
+  EXPECT_EQ(expect_whole_files(out), 0) << "the last run left temporary files";
+  expect_same_outputs(ref, out);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+struct Cli {
+  int code;
+  std::string output;
+};
+
+Cli run_cli(const std::string& args) {
+  const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const char* kSmallCase =
+    "name: small\n"
+    "spacing: 0.02\n"
+    "time: {end: 0.05, output_interval: 0.02, probe_interval: 0.01}\n"
+    "geometry:\n"
+    "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n"
+    "  walls: [{points: [[0.0, 0.4], [0.0, 0.0], [0.6, 0.0], [0.6, 0.4]]}]\n"
+    "probes: [{name: front, kind: front}]\n";
+
+}  // namespace
+
+TEST(RestartRefusal, EveryRestartThatCannotContinueIsRefusedAndWritesNothing) {
+  const fs::path dir = temp_dir("refusal");
+  const std::string c = write_case(dir, "small.yaml", kSmallCase);
+  const fs::path out = dir / "out";
+  const std::string o = c + " -o " + out.string();
+
+  Cli r = run_cli(o + " --restart");  // nothing there yet
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(out.string() + "/checkpoint.bin: no checkpoint to restart from; run "
+                                         "without --restart to start afresh"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  ASSERT_EQ(run_cli(o).code, 0);
+  const auto before = folder_files(out);
+  auto unchanged = [&] {
+    const auto now = folder_files(out);
+    EXPECT_TRUE(now == before) << "a refused restart changed the folder";
+  };
+  r = run_cli(o + " --restart");  // completed, and the end time not extended
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("the checkpoint is at t = 0.05 s (step 50), not before time.end = "
+                          "0.05 s: nothing to continue; give a later --end-time"),
+            std::string::npos)
+      << r.output;
+  r = run_cli(o + " --restart --force");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("excludes"), std::string::npos) << r.output;
+  r = run_cli(o + " --restart --end-time 0.08 --set time.cfl=0.1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("the checkpoint is of another case than the one given (line "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("cfl: 0.2' in the checkpoint and '  cfl: 0.1' now"), std::string::npos)
+      << r.output;
+  unchanged();
+
+  // Damaged checkpoints.
+  const fs::path ck = out / kCheckpointFile;
+  const std::string good = read(ck);
+  auto refused_with = [&](const std::string& bytes, const std::string& what) {
+    std::ofstream(ck, std::ios::binary) << bytes;
+    const Cli x = run_cli(o + " --restart --end-time 0.08");
+    EXPECT_EQ(x.code, 2) << x.output;
+    EXPECT_NE(x.output.find(what), std::string::npos) << x.output;
+  };
+  std::string flipped = good;
+  flipped[good.size() - 100] ^= 1;
+  refused_with(flipped, "checkpoint is damaged (its checksum does not match)");
+  refused_with(good.substr(0, good.size() / 2), "checkpoint is truncated or damaged");
+  std::string version = good;
+  version[8] = 99;
+  refused_with(version, "checkpoint of format version 99, this hywave reads version");
+  refused_with("", "not a hywave checkpoint");
+  std::ofstream(ck, std::ios::binary) << good;
+  // An output changed after the checkpoint.
+  const std::string probes = read(out / "probes.csv");
+  std::ofstream(out / "probes.csv", std::ios::binary) << probes.substr(0, probes.size() - 5);
+  r = run_cli(o + " --restart --end-time 0.08");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("probes.csv: holds "), std::string::npos) << r.output;
+  std::string altered = probes;
+  altered[altered.find('\n') + 1] = '9';
+  std::ofstream(out / "probes.csv", std::ios::binary) << altered;
+  r = run_cli(o + " --restart --end-time 0.08");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("probes.csv: differs from what it held at the checkpoint"),
+            std::string::npos)
+      << r.output;
+  std::ofstream(out / "probes.csv", std::ios::binary) << probes;
+  unchanged();
+
+  // A later end time extends the completed run: the old rows stay, new ones follow.
+  r = run_cli(o + " --restart --end-time 0.08");
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string longer = read(out / "probes.csv");
+  EXPECT_EQ(longer.compare(0, probes.size(), probes), 0);
+  EXPECT_GT(longer.size(), probes.size());
+  EXPECT_NE(read(out / "summary.json").find("\"t_end\": 0.08"), std::string::npos);
+  EXPECT_EQ(load_case((out / "case.yaml").string()).time.end, 0.08);
+  // A fresh run into the folder starts over and replaces the checkpoint.
+  r = run_cli(o);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(read(out / "probes.csv"), probes);
+  fs::remove_all(dir);
+}
