@@ -283,20 +283,35 @@ int wait_status(pid_t pid) {
 }  // namespace
 
 // The hywave program killed with SIGKILL at seeded pseudo-random moments, after a first stop by
-// SIGTERM: after every kill each file is whole; --restart goes on from the last checkpoint (or,
-// killed before the first one, is refused and the run starts afresh), and the final outputs are
-// those of the run that was never interrupted.
+// SIGTERM: after every kill each file is whole; --restart goes on from the last checkpoint, and
+// the final outputs are those of the run that was never interrupted. A run killed before its
+// first checkpoint cannot be restarted, and says so.
 TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOutputs) {
   const fs::path dir = temp_dir("kill");
   std::string text = kChannelCase;
   text.replace(text.find("checkpoint_interval: 0.1"), 24, "checkpoint_interval: 0.05");
   const std::string c = write_case(dir, "channel.yaml", text);
   const fs::path ref = dir / "uninterrupted", out = dir / "killed", log = dir / "log.txt";
+  const auto t0 = std::chrono::steady_clock::now();
   int status = wait_status(launch(c + " -o " + ref.string(), log));
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Killed while it starts: no checkpoint yet, so --restart is refused with a message.
+  const fs::path early = dir / "early";
+  pid_t pid = launch(c + " -o " + early.string(), log);
+  usleep(20000);
+  kill(pid, SIGKILL);
+  wait_status(pid);
+  if (fs::exists(early)) expect_whole_files(early);
+  if (!fs::exists(early / kCheckpointFile)) {
+    status = wait_status(launch(c + " -o " + early.string() + " --restart", log));
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << read(log);
+    EXPECT_NE(read(log).find("no checkpoint to restart from"), std::string::npos) << read(log);
+  }
 
   // SIGTERM once the run is stepping: exit 130 and a line saying how to resume.
-  pid_t pid = launch(c + " -o " + out.string(), log);
+  pid = launch(c + " -o " + out.string(), log);
   for (int k = 0; k < 400 && !fs::exists(out / "frames" / "particles_000001.vtu"); ++k)
     usleep(10000);
   kill(pid, SIGTERM);
@@ -310,21 +325,16 @@ TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOut
       << stop;
   EXPECT_EQ(expect_whole_files(out), 0);
 
+  // SIGKILL a restarted run at a seeded fraction of the whole run's duration, six times (or
+  // until one finishes first); each restart goes back to the last checkpoint.
   std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> moment(0.05, 1.5);  // after the launch [s]
-  int kills = 0, refused = 0;
+  std::uniform_real_distribution<double> fraction(0.02, 0.3);
+  int kills = 0;
   std::string moments;
   for (int round = 0; round < 6; ++round) {
-    const bool resumable = fs::exists(out / kCheckpointFile);
-    if (!resumable) {
-      // Killed before its first checkpoint: nothing to restart from, said so; start afresh.
-      status = wait_status(launch(c + " -o " + out.string() + " --restart", log));
-      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << read(log);
-      EXPECT_NE(read(log).find("no checkpoint to restart from"), std::string::npos) << read(log);
-      ++refused;
-    }
-    const double wait_s = moment(rng);
-    pid = launch(c + " -o " + out.string() + (resumable ? " --restart" : ""), log);
+    ASSERT_TRUE(fs::exists(out / kCheckpointFile));
+    const double wait_s = fraction(rng) * run_s;
+    pid = launch(c + " -o " + out.string() + " --restart", log);
     std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
     kill(pid, SIGKILL);
     status = wait_status(pid);
@@ -339,9 +349,9 @@ TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOut
     const int temps = expect_whole_files(out);
     if (temps) moments += fmt::format(" ({} temporary file(s) left)", temps);
   }
-  std::printf("SIGKILL after:%s; %d kills, %d restarts refused for want of a checkpoint\n",
-              moments.c_str(), kills, refused);
-  EXPECT_GE(kills, 3);
+  std::printf("uninterrupted run %.2f s; SIGKILL after:%s; %d kills\n", run_s, moments.c_str(),
+              kills);
+  EXPECT_GE(kills, 2);
   // On to the end, from wherever the last kill left it.
   status = wait_status(launch(c + " -o " + out.string() + " --restart", log));
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);

@@ -122,7 +122,7 @@ TEST(Checkpoint, ReaderRefusesShortDataAndWrongSections) {
   io::CheckpointWriter w;
   w.begin_section("interface");
   w.f64s(std::vector<double>(10, 1.0));
-  const std::string data = w.data();
+  const std::string data(w.data());
   // Truncated in the middle of the array: the read fails, naming the file.
   io::CheckpointReader cut(data.substr(0, data.size() - 3), "run/checkpoint.bin");
   cut.expect_section("interface");

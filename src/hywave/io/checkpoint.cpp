@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -19,7 +20,7 @@ static_assert(std::endian::native == std::endian::little,
 
 namespace {
 constexpr char kMagic[8] = {'H', 'Y', 'W', 'C', 'K', 'P', 'T', '\0'};
-constexpr std::size_t kHeaderSize = 8 + 4 + 8 + 8;
+constexpr std::size_t kHeaderSize = kCheckpointHeaderSize;
 
 template <class T>
 void append(std::string& out, T v) {
@@ -65,8 +66,8 @@ void CheckpointWriter::bytes(const void* data, std::size_t size) {
   data_.append(static_cast<const char*>(data), size);
 }
 
-CheckpointReader::CheckpointReader(std::string data, std::string label)
-    : data_(std::move(data)), label_(std::move(label)) {}
+CheckpointReader::CheckpointReader(std::string data, std::size_t start, std::string label)
+    : data_(std::move(data)), label_(std::move(label)), pos_(start) {}
 
 void CheckpointReader::fail(const std::string& what) const {
   throw InputError(label_, 0, "", what);
@@ -154,25 +155,25 @@ void CheckpointReader::expect_end() const {
                      data_.size() - pos_));
 }
 
-void write_checkpoint_file(const std::filesystem::path& p, const CheckpointWriter& w) {
-  const std::string& payload = w.data();
-  std::string out;
-  out.reserve(kHeaderSize + payload.size());
-  out.append(kMagic, sizeof kMagic);
-  append(out, kCheckpointVersion);
-  append(out, static_cast<std::uint64_t>(payload.size()));
-  append(out, fnv1a64(payload));
-  out += payload;
-  write_file_atomic(p, out);
+void write_checkpoint_file(const std::filesystem::path& p, CheckpointWriter& w) {
+  const std::string_view payload = w.data();
+  std::string header;
+  header.append(kMagic, sizeof kMagic);
+  append(header, kCheckpointVersion);
+  append(header, static_cast<std::uint64_t>(payload.size()));
+  append(header, fnv1a64(payload));
+  w.data_.replace(0, kHeaderSize, header);
+  write_file_atomic(p, w.data_);
 }
 
 CheckpointReader read_checkpoint_file(const std::filesystem::path& p) {
   const std::string label = p.string();
-  std::ifstream in(p, std::ios::binary);
+  std::ifstream in(p, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(label, 0, "", "no checkpoint to restart from (cannot open the file)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string data = std::move(ss).str();
+  std::string data(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+  in.seekg(0);
+  in.read(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!in) throw InputError(label, 0, "", "the checkpoint cannot be read");
   auto bad = [&](const std::string& what) {
     throw InputError(label, 0, "", what + "; it cannot be restarted from");
   };
@@ -188,9 +189,9 @@ CheckpointReader read_checkpoint_file(const std::filesystem::path& p) {
     bad(fmt::format("checkpoint is truncated or damaged ({} bytes of payload where the header "
                     "says {})",
                     data.size() - kHeaderSize, size));
-  std::string payload = data.substr(kHeaderSize);
-  if (fnv1a64(payload) != hash) bad("checkpoint is damaged (its checksum does not match)");
-  return CheckpointReader(std::move(payload), label);
+  if (fnv1a64(std::string_view(data).substr(kHeaderSize)) != hash)
+    bad("checkpoint is damaged (its checksum does not match)");
+  return CheckpointReader(std::move(data), kHeaderSize, label);
 }
 
 }  // namespace hywave::io

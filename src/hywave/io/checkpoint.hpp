@@ -32,8 +32,17 @@ inline constexpr std::uint32_t kCheckpointVersion = 1;
 /// FNV-1a, 64 bit (Fowler, Noll, Vo): a checksum that finds torn or altered data.
 std::uint64_t fnv1a64(std::string_view data);
 
+/// Bytes of the file header in front of the payload.
+inline constexpr std::size_t kCheckpointHeaderSize = 8 + 4 + 8 + 8;
+
+class CheckpointWriter;
+/// Header + payload to `p`, atomically (the header is filled in in front of the writer's
+/// payload, so a checkpoint of many particles is not copied). Throws IoError.
+void write_checkpoint_file(const std::filesystem::path& p, CheckpointWriter& w);
+
 class CheckpointWriter {
  public:
+  CheckpointWriter() : data_(kCheckpointHeaderSize, '\0') {}
   void u8(std::uint8_t v);
   void i32(std::int32_t v);
   void i64(std::int64_t v);
@@ -56,17 +65,21 @@ class CheckpointWriter {
   /// A tag that the reader checks with expect_section.
   void begin_section(std::string_view name) { string(name); }
 
-  const std::string& data() const { return data_; }
+  /// The payload written so far.
+  std::string_view data() const { return std::string_view(data_).substr(kCheckpointHeaderSize); }
 
  private:
-  std::string data_;
+  friend void write_checkpoint_file(const std::filesystem::path& p, CheckpointWriter& w);
+  std::string data_;  ///< room for the header, then the payload
 };
 
 /// Reads what a CheckpointWriter wrote, in the same order. Every read past the end, or of an
 /// array longer than what is left, throws InputError naming the file (`label`).
 class CheckpointReader {
  public:
-  CheckpointReader(std::string data, std::string label);
+  /// Reads a copy of `payload`.
+  CheckpointReader(std::string_view payload, std::string label)
+      : CheckpointReader(std::string(payload), 0, std::move(label)) {}
 
   std::uint8_t u8();
   std::int32_t i32();
@@ -95,15 +108,15 @@ class CheckpointReader {
   const std::string& label() const { return label_; }
 
  private:
+  friend CheckpointReader read_checkpoint_file(const std::filesystem::path& p);
+  /// The payload is data[start:].
+  CheckpointReader(std::string data, std::size_t start, std::string label);
   const char* take(std::size_t n);
   std::uint64_t length(std::size_t element_size);
   std::string data_;
   std::string label_;
   std::size_t pos_ = 0;
 };
-
-/// Header + payload to `p`, atomically. Throws IoError.
-void write_checkpoint_file(const std::filesystem::path& p, const CheckpointWriter& w);
 
 /// Reads and checks `p`: missing file, wrong magic, another format version, a length or hash
 /// that does not match the payload all throw InputError naming the file and what is wrong.
