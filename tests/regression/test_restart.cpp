@@ -296,6 +296,7 @@ TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOut
   int status = wait_status(launch(c + " -o " + ref.string(), log));
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double c_output_share = 0.05 / 0.3;  // output_interval / time.end
 
   // Killed while it starts: no checkpoint yet, so --restart is refused with a message.
   const fs::path early = dir / "early";
@@ -325,36 +326,55 @@ TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOut
       << stop;
   EXPECT_EQ(expect_whole_files(out), 0);
 
-  // SIGKILL a restarted run at a seeded fraction of the whole run's duration, six times (or
-  // until one finishes first); each restart goes back to the last checkpoint.
+  // SIGKILL restarted runs: first one while it starts up and restores the outputs, then four
+  // each once it has written a frame past the last kill's outputs, after a seeded delay of up
+  // to about one frame's wall time (inside a step, a frame's writing or a checkpoint's), so
+  // every kill lands somewhere else in the run. Each restart goes back to the last checkpoint.
   std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> fraction(0.02, 0.3);
+  const double frame_s = run_s * c_output_share;  // wall time of one output interval
+  std::uniform_real_distribution<double> start_delay(0.02, 0.15), frame_delay(0.0, frame_s);
+  auto time_on_disk = [&] {  // the last probe row's t (probes.csv is flushed at each frame)
+    const std::string rows = read(out / "probes.csv");
+    if (rows.size() < 2) return 0.0;
+    const auto last = rows.rfind('\n', rows.size() - 2);
+    return std::stod(rows.substr(last + 1, rows.find(',', last) - last - 1));
+  };
   int kills = 0;
   std::string moments;
-  for (int round = 0; round < 6; ++round) {
+  for (int round = 0; round < 5; ++round) {
     ASSERT_TRUE(fs::exists(out / kCheckpointFile));
-    const double wait_s = fraction(rng) * run_s;
+    const double reached = time_on_disk();
     pid = launch(c + " -o " + out.string() + " --restart", log);
+    double wait_s = start_delay(rng);
+    if (round > 0) {
+      for (int k = 0; k < 6000 && time_on_disk() <= reached + 1e-9; ++k) usleep(5000);
+      wait_s = frame_delay(rng);
+    }
     std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
     kill(pid, SIGKILL);
     status = wait_status(pid);
     if (WIFEXITED(status)) {  // it finished first
       ASSERT_EQ(WEXITSTATUS(status), 0) << read(log);
-      moments += fmt::format(" {:.3f} s (finished first)", wait_s);
+      moments += " (finished first)";
       break;
     }
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
     ++kills;
-    moments += fmt::format(" {:.3f} s", wait_s);
     const int temps = expect_whole_files(out);
-    if (temps) moments += fmt::format(" ({} temporary file(s) left)", temps);
+    moments += fmt::format("\n  {} {:.3f} s after {}: t = {:.3f} s on disk{}", kills, wait_s,
+                           round ? "a new frame" : "the launch", time_on_disk(),
+                           temps ? fmt::format(", {} temporary file(s) left", temps) : "");
   }
-  std::printf("uninterrupted run %.2f s; SIGKILL after:%s; %d kills\n", run_s, moments.c_str(),
-              kills);
-  EXPECT_GE(kills, 2);
-  // On to the end, from wherever the last kill left it.
+  std::printf("uninterrupted run %.2f s; SIGKILL%s\n", run_s, moments.c_str());
+  EXPECT_GE(kills, 4);
+  // On to the end, from wherever the last kill left it; a run killed after its final
+  // checkpoint (written after everything else) has nothing left to do, and says so.
   status = wait_status(launch(c + " -o " + out.string() + " --restart", log));
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
+  ASSERT_TRUE(WIFEXITED(status)) << read(log);
+  if (WEXITSTATUS(status) == 2)
+    EXPECT_NE(read(log).find("nothing to continue"), std::string::npos) << read(log);
+  else
+    ASSERT_EQ(WEXITSTATUS(status), 0) << read(log);
   EXPECT_EQ(expect_whole_files(out), 0) << "the last run left temporary files";
   expect_same_outputs(ref, out);
   fs::remove_all(dir);

@@ -490,7 +490,6 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     write_summary("failed", e.what());
     return {false, e.what(), out / "summary.json"};
   }
-  write_checkpoint();  // lets --restart with a later --end-time extend the run
   const std::string msg =
       st.ppe_unconverged
           ? fmt::format(
@@ -499,6 +498,9 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                 st.ppe_unconverged, st.ppe_worst_residual)
           : "completed";
   write_summary("completed", msg);
+  // Last, so that a run killed before it restarts from the previous checkpoint and writes the
+  // summary; this one lets --restart with a later --end-time extend the run.
+  write_checkpoint();
   return {true, msg, out / "summary.json"};
 }
 
