@@ -129,8 +129,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: the case's, else all cores)");
   run->add_option("--set", overrides, "Override a case key: key.path=value (repeatable)");
   bool force = false;
-  auto* force_flag = run->add_flag(
-      "--force", force, "Write into an output folder that holds another case's results or other files");
+  auto* force_flag =
+      run->add_flag("--force", force,
+                    "Write into an output folder that holds another case's results or other files");
   bool restart = false;
   run->add_flag("--restart", restart,
                 "Continue the run in OUTDIR from its checkpoint (same case and --set overrides; "

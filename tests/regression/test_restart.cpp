@@ -2,6 +2,7 @@
 // same bytes as one never stopped (at 1 and 2 threads); runs killed with SIGKILL at seeded
 // pseudo-random moments leave only whole files and continue to the same outputs; restarts that
 // cannot continue are refused with exit code 2 and a message, writing nothing.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <signal.h>
@@ -10,9 +11,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
-#include <fmt/format.h>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -114,8 +114,8 @@ void expect_same_outputs(const fs::path& ref, const fs::path& got) {
       EXPECT_NE(text.find("\"status\": \"completed\""), std::string::npos);
       continue;
     }
-    EXPECT_TRUE(text == b.at(name)) << name << " differs (" << text.size() << " against "
-                                    << b.at(name).size() << " bytes)";
+    EXPECT_TRUE(text == b.at(name))
+        << name << " differs (" << text.size() << " against " << b.at(name).size() << " bytes)";
     ++compared;
   }
   // case.yaml, probes.json, bodies.json, probes.csv, bodies.csv, interface.csv, particles.pvd
@@ -146,10 +146,8 @@ TEST_P(RestartIdentity, StoppedAndContinuedRunWritesTheSameBytes) {
   stop_at = 37;
   RunResult r = run_case(c, o);
   ASSERT_TRUE(r.interrupted) << r.message;
-  EXPECT_NE(r.message.find("interrupted at t = 0.037 s (step 37)"), std::string::npos)
-      << r.message;
-  EXPECT_NE(read(o.outdir / "summary.json").find("\"status\": \"interrupted\""),
-            std::string::npos);
+  EXPECT_NE(r.message.find("interrupted at t = 0.037 s (step 37)"), std::string::npos) << r.message;
+  EXPECT_NE(read(o.outdir / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
   o.restart = true;
   stop_at = 230;
   r = run_case(c, o);
@@ -264,8 +262,8 @@ int expect_whole_files(const fs::path& dir) {
 
 /// Starts `hywave run` on its own (output to `log`), single-threaded.
 pid_t launch(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string("exec env OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " +
-                          args + " > " + log.string() + " 2>&1";
+  const std::string cmd = std::string("exec env OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + args +
+                          " > " + log.string() + " 2>&1";
   const pid_t pid = fork();
   if (pid == 0) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));

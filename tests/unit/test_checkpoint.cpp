@@ -41,9 +41,7 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
-void write(const fs::path& p, const std::string& s) {
-  std::ofstream(p, std::ios::binary) << s;
-}
+void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
 /// The message of the InputError `f` throws ("" when it throws none).
 template <class F>
@@ -65,8 +63,8 @@ bool same_bits(double a, double b) {
 TEST(Checkpoint, ValuesRoundTripBitForBit) {
   io::CheckpointWriter w;
   const double nan = std::bit_cast<double>(0x7ff8dead0000beefULL);  // a NaN with a payload
-  const std::vector<double> d{0.1, -0.0, 5e-324, 1e308, nan,
-                              std::numeric_limits<double>::infinity()};
+  const std::vector<double> d{0.1,   -0.0, 5e-324,
+                              1e308, nan,  std::numeric_limits<double>::infinity()};
   const std::vector<Vec2> v{{1.0 / 3.0, -2.5}, {0.0, 7e-300}};
   const std::vector<std::int32_t> i32{-1, 0, 2147483647};
   const std::vector<std::int64_t> i64{-9000000000LL, 42};
@@ -130,9 +128,9 @@ TEST(Checkpoint, ReaderRefusesShortDataAndWrongSections) {
   EXPECT_NE(msg.find("run/checkpoint.bin: checkpoint ends early"), std::string::npos) << msg;
   // A reader out of step names the section it expected.
   io::CheckpointReader other(data, "c.bin");
-  EXPECT_NE(input_error([&] { other.expect_section("particles"); })
-                .find("expected section 'particles'"),
-            std::string::npos);
+  EXPECT_NE(
+      input_error([&] { other.expect_section("particles"); }).find("expected section 'particles'"),
+      std::string::npos);
   // Bytes left over are an error too.
   io::CheckpointReader rest(data, "c.bin");
   rest.expect_section("interface");
@@ -173,8 +171,7 @@ TEST(Checkpoint, FileChecksMagicVersionLengthAndHash) {
   std::string version = good;
   version[8] = static_cast<char>(io::kCheckpointVersion + 1);
   const std::string v = refusal(version);
-  EXPECT_NE(v.find(fmt::format("format version {}", io::kCheckpointVersion + 1)),
-            std::string::npos)
+  EXPECT_NE(v.find(fmt::format("format version {}", io::kCheckpointVersion + 1)), std::string::npos)
       << v;
   fs::remove(p);
   EXPECT_NE(input_error([&] { io::read_checkpoint_file(p); }).find("no checkpoint"),
@@ -197,7 +194,7 @@ TEST(Checkpoint, CsvAndPvdResumeFromEarlierText) {
   b.add_row(1.0, r1);
   EXPECT_EQ(b.text(), a.text());
   io::CsvWriter c(dir / "p.csv", {"x", "z"});
-  EXPECT_THROW(c.resume(mid), std::invalid_argument);            // another header
+  EXPECT_THROW(c.resume(mid), std::invalid_argument);                            // another header
   EXPECT_THROW(b.resume(mid.substr(0, mid.size() - 2)), std::invalid_argument);  // torn row
 
   io::PvdWriter pvd(dir / "particles.pvd");
@@ -227,9 +224,8 @@ TEST(Checkpoint, StaleTempFilesOfDeadProcessesAreRemoved) {
     write(dir / name, "x");
   EXPECT_EQ(io::remove_stale_temp_files(dir), 1u);
   EXPECT_FALSE(fs::exists(dir / ("probes.csv.tmp." + dead + ".3")));
-  for (const std::string& name :
-       {"probes.csv.tmp." + self + ".0", std::string("notes.tmp.x.1"), std::string("probes.csv"),
-        "a.tmp." + dead})
+  for (const std::string& name : {"probes.csv.tmp." + self + ".0", std::string("notes.tmp.x.1"),
+                                  std::string("probes.csv"), "a.tmp." + dead})
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   fs::remove_all(dir);
 }
@@ -275,15 +271,13 @@ void expect_same_state(const MpsSimulation& a, const MpsSimulation& b) {
   for (std::size_t k = 0; k < a.bodies().size(); ++k) {
     EXPECT_TRUE(same_bits(a.bodies()[k].position().z, b.bodies()[k].position().z));
     EXPECT_TRUE(same_bits(a.bodies()[k].angular_velocity(), b.bodies()[k].angular_velocity()));
-    EXPECT_TRUE(
-        same_bits(a.bodies()[k].added_mass()[1][1], b.bodies()[k].added_mass()[1][1]));
+    EXPECT_TRUE(same_bits(a.bodies()[k].added_mass()[1][1], b.bodies()[k].added_mass()[1][1]));
   }
   const auto *ia = a.hybrid_interface(), *ib = b.hybrid_interface();
   ASSERT_TRUE(ia && ib);
   for (std::size_t n = 0; n < ia->node_x().size(); ++n) {
     EXPECT_TRUE(same_bits(ia->node_phi(n), ib->node_phi(n))) << n;
-    EXPECT_TRUE(same_bits(ia->velocity_at(ia->node_x()[n]).z,
-                          ib->velocity_at(ib->node_x()[n]).z))
+    EXPECT_TRUE(same_bits(ia->velocity_at(ia->node_x()[n]).z, ib->velocity_at(ib->node_x()[n]).z))
         << n;
   }
 }

@@ -1,8 +1,9 @@
 // Checkpoint of the MPS/BEM interface (interface.hpp): the state that outlives a time step.
 // Kept apart from interface.cpp, the physics, so that the two change independently; a member
 // of HybridInterface or SteadyFlowHighPass that carries information from one step to the next
-// must be saved and loaded here, in the same order. Per-step layout (row and group particles,
-// stencils, the implicit term) is rebuilt by begin_step and is not saved.
+// must be saved and loaded here, in the same order (and io::kCheckpointVersion bumped, so that
+// older checkpoints are refused by their version rather than misread). Per-step layout (row
+// and group particles, stencils, the implicit term) is rebuilt by begin_step and is not saved.
 #include <fmt/format.h>
 
 #include "hywave/coupling/interface.hpp"

@@ -2,13 +2,13 @@
 #include "hywave/io/atomic_file.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <iterator>
@@ -122,8 +122,7 @@ std::size_t remove_stale_temp_files(const std::filesystem::path& dir) {
     const auto dot_n = name.rfind('.');
     if (dot_n == std::string::npos || dot_n == 0) continue;
     const auto dot_pid = name.rfind('.', dot_n - 1);
-    if (dot_pid == std::string::npos || dot_pid < 4 ||
-        name.compare(dot_pid - 4, 4, ".tmp") != 0)
+    if (dot_pid == std::string::npos || dot_pid < 4 || name.compare(dot_pid - 4, 4, ".tmp") != 0)
       continue;
     const std::string pid_text = name.substr(dot_pid + 1, dot_n - dot_pid - 1);
     const std::string n_text = name.substr(dot_n + 1);
@@ -134,8 +133,8 @@ std::size_t remove_stale_temp_files(const std::filesystem::path& dir) {
     if (!digits(pid_text) || !digits(n_text)) continue;
     const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
     // A live process (this one, or another run writing here) may still rename it.
-    if (pid == static_cast<long>(::getpid()) ||
-        ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+    if (pid == static_cast<long>(::getpid()) || ::kill(static_cast<pid_t>(pid), 0) == 0 ||
+        errno != ESRCH)
       continue;
     std::error_code rm;
     if (std::filesystem::remove(e.path(), rm)) ++removed;

@@ -186,7 +186,8 @@ CheckpointReader read_checkpoint_file(const std::filesystem::path& p) {
   const auto size = read_value<std::uint64_t>(data.data() + 12);
   const auto hash = read_value<std::uint64_t>(data.data() + 20);
   if (size != data.size() - kHeaderSize)
-    bad(fmt::format("checkpoint is truncated or damaged ({} bytes of payload where the header "
+    bad(
+        fmt::format("checkpoint is truncated or damaged ({} bytes of payload where the header "
                     "says {})",
                     data.size() - kHeaderSize, size));
   if (fnv1a64(std::string_view(data).substr(kHeaderSize)) != hash)

@@ -125,7 +125,8 @@ class HypreAmg final : public Preconditioner {
       if (a.val.size() != nnz || (!keys.empty() && keys.size() != a.rows))
         r.fail("checkpoint holds an inconsistent AMG matrix");
       for (std::size_t i = 0; i < a.rows; ++i)
-        if (a.row_start[i] > a.row_start[i + 1]) r.fail("checkpoint holds an inconsistent AMG matrix");
+        if (a.row_start[i] > a.row_start[i + 1])
+          r.fail("checkpoint holds an inconsistent AMG matrix");
       for (std::uint32_t c : a.col)
         if (c >= a.rows) r.fail("checkpoint holds an inconsistent AMG matrix");
       full_setup(a, keys);

@@ -11,8 +11,8 @@
 
 #include "hywave/errors.hpp"
 #include "hywave/io/atomic_file.hpp"
-#include "hywave/io/checkpoint.hpp"
 #include "hywave/io/case_loader.hpp"
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/io/json.hpp"
 #include "hywave/io/vtu_writer.hpp"
 #include "hywave/probes/probes.hpp"
@@ -144,20 +144,21 @@ std::string case_difference(const std::string& saved, const std::string& now) {
   std::istringstream a(saved), b(now);
   std::string la, lb;
   for (int line = 1;; ++line) {
-    const bool ha = static_cast<bool>(std::getline(a, la)), hb = static_cast<bool>(std::getline(b, lb));
+    const bool ha = static_cast<bool>(std::getline(a, la)),
+               hb = static_cast<bool>(std::getline(b, lb));
     if (!ha && !hb) return "";
     if (!ha) la = "(end)";
     if (!hb) lb = "(end)";
     if (la != lb)
-      return fmt::format("line {} of the resolved case is '{}' in the checkpoint and '{}' now", line,
-                         la, lb);
+      return fmt::format("line {} of the resolved case is '{}' in the checkpoint and '{}' now",
+                         line, la, lb);
   }
 }
 
 /// Where the run stands between steps, apart from the simulation itself: the output schedule,
 /// the frame count and the statistics behind summary.json.
 struct RunCounters {
-  std::int64_t frame = 0;  ///< frames written
+  std::int64_t frame = 0;                                            ///< frames written
   double next_frame = 0.0, next_probe = 0.0, next_checkpoint = 0.0;  ///< [s]
   RunStats stats;
 };
