@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "hywave/io/case_loader.hpp"
 #include "hywave/probes/probes.hpp"
@@ -137,28 +138,37 @@ TEST(HybridChannel, StillWaterStaysStillAcrossTheInterface) {
     EXPECT_NEAR(probes::elevation_at(sim.particles(), c.spacing, x), 0.0, c.spacing);
 }
 
-// A standing wave (mode 2) in a closed hybrid tank: its period is that of linear theory,
-// omega^2 = g k tanh(k h), within 2.5% (l0 = 0.01 m; measured -1.0%, docs/VALIDATION.md). Both
-// an interface whose row is strained by horizontal motion (-10%) and a lower region that does not
-// respond to the pressure fail this.
-TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
-  const double lx = 1.0, h = 0.5, a = 0.02;
+namespace {
+
+/// The mode-2 standing wave of a closed hybrid tank 1 m x 0.5 m (d = 0.15 m, l0 = 0.01 m, a = 2
+/// cm), run for `end` seconds with `interface_keys` added to its interface mapping: the mode's
+/// amplitude every 0.01 s (least squares on cos(k x) over 20 gauges).
+struct Sloshing {
+  std::vector<double> t, mode;
+  double period_theory = 0.0, depth = 0.0, k = 0.0, d_bem = 0.0;
+  std::size_t lost = 0;
+};
+
+Sloshing run_sloshing(double end, const std::string& interface_keys) {
+  const double lx = 1.0;
   const Case c = load_case_from_string(
       "spacing: 0.01\n"
-      "time: {end: 1.7, dt_max: 1.0e-3}\n"
+      "time: {end: " + std::to_string(end) + ", dt_max: 1.0e-3}\n"
       "mps: {pressure_gradient: corrected_minimum}\n"
       "geometry: {channel: {length: 1.0, depth: 0.5, wall_height: 0.1,\n"
       "                     standing_wave: {amplitude: 0.02, mode: 2}}}\n"
       "hybrid: true\n"
-      "interface: {depth: 0.15}\n",
+      "interface: {depth: 0.15" + interface_keys + "}\n",
       "sloshing.yaml");
   MpsSimulation sim(c);
-  const double k = 2 * std::numbers::pi / lx;  // mode 2: one wavelength in the tank
-  const double period = 2 * std::numbers::pi / std::sqrt(c.gravity * k * std::tanh(k * h));
-  // Mode-2 amplitude of the surface from gauges, by least squares on cos(k x).
+  Sloshing out;
+  out.depth = c.channel.depth;
+  out.k = 2 * std::numbers::pi / lx;  // mode 2: one wavelength in the tank
+  out.d_bem = c.interface.depth + 0.5 * c.spacing;
+  out.period_theory =
+      2 * std::numbers::pi / std::sqrt(c.gravity * out.k * std::tanh(out.k * out.depth));
   std::vector<double> xs;
   for (double x = 0.025; x < lx; x += 0.05) xs.push_back(x);
-  std::vector<double> ts, mode;
   double next = 0.0;
   while (sim.time() < c.time.end) {
     sim.advance(sim.next_dt());
@@ -170,25 +180,87 @@ TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
         mean += e[g] / xs.size();
       }
       for (std::size_t g = 0; g < xs.size(); ++g) {
-        num += (e[g] - mean) * std::cos(k * xs[g]);
-        den += std::cos(k * xs[g]) * std::cos(k * xs[g]);
+        num += (e[g] - mean) * std::cos(out.k * xs[g]);
+        den += std::cos(out.k * xs[g]) * std::cos(out.k * xs[g]);
       }
-      ts.push_back(sim.time());
-      mode.push_back(num / den);
+      out.t.push_back(sim.time());
+      out.mode.push_back(num / den);
       next = sim.time() + 0.01;
     }
   }
-  EXPECT_EQ(sim.lost_particles(), 0u);
-  // Best-fitting single frequency (scan), then its period.
-  double best_omega = 0.0, best_res = 1e300, best_amp = 0.0;
-  for (double om = 0.8 * 2 * std::numbers::pi / period; om < 1.2 * 2 * std::numbers::pi / period;
-       om += 1e-3) {
+  out.lost = sim.lost_particles();
+  return out;
+}
+
+/// Best-fitting single angular frequency of the record (scan over +-20 % of omega0), with the
+/// fitted amplitude.
+double best_frequency(const std::vector<double>& t, const std::vector<double>& y, double omega0,
+                      double* amplitude) {
+  double best_omega = 0.0, best_res = 1e300;
+  for (double om = 0.8 * omega0; om < 1.2 * omega0; om += 1e-3) {
     double amp = 0.0, res = 0.0;
-    fitted_phase(ts, mode, om, &amp, &res);
-    if (res < best_res) best_res = res, best_omega = om, best_amp = amp;
+    fitted_phase(t, y, om, &amp, &res);
+    if (res < best_res) best_res = res, best_omega = om, *amplitude = amp;
   }
-  const double measured = 2 * std::numbers::pi / best_omega;
-  EXPECT_NEAR(measured / period, 1.0, 0.025)
-      << "sloshing period " << measured << " s, linear theory " << period << " s";
+  return best_omega;
+}
+
+/// Decay rate of the mode's amplitude [1/s]: amplitudes fitted at frequency omega over the first
+/// and the second half of the record.
+double decay_rate(const Sloshing& s, double omega) {
+  const std::size_t half = s.t.size() / 2;
+  const std::vector<double> t1(s.t.begin(), s.t.begin() + half), y1(s.mode.begin(),
+                                                                      s.mode.begin() + half);
+  const std::vector<double> t2(s.t.begin() + half, s.t.end()), y2(s.mode.begin() + half,
+                                                                  s.mode.end());
+  double a1 = 0.0, a2 = 0.0;
+  fitted_phase(t1, y1, omega, &a1);
+  fitted_phase(t2, y2, omega, &a2);
+  const double mid1 = 0.5 * (t1.front() + t1.back()), mid2 = 0.5 * (t2.front() + t2.back());
+  return std::log(a1 / a2) / (mid2 - mid1);
+}
+
+}  // namespace
+
+// A standing wave (mode 2) in a closed hybrid tank: its period is that of linear theory,
+// omega^2 = g k tanh(k h), within 2.5% (l0 = 0.01 m; measured -1.0%, docs/VALIDATION.md). Both
+// an interface whose row is strained by horizontal motion (-10%) and a lower region that does not
+// respond to the pressure fail this.
+TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
+  const double a = 0.02;
+  const Sloshing s = run_sloshing(1.7, "");
+  EXPECT_EQ(s.lost, 0u);
+  double best_amp = 0.0;
+  const double measured =
+      2 * std::numbers::pi / best_frequency(s.t, s.mode, 2 * std::numbers::pi / s.period_theory,
+                                            &best_amp);
+  EXPECT_NEAR(measured / s.period_theory, 1.0, 0.025)
+      << "sloshing period " << measured << " s, linear theory " << s.period_theory << " s";
   EXPECT_GT(best_amp, 0.6 * a);  // still the standing wave, not damped out
+}
+
+// The interface row's relaxation towards rest (interface.relaxation_time tau) must not damp the
+// waves. Pulling the row's offset back is a volume source in phase with the wave pressure, which
+// drains the wave at the amplitude rate sinh(2k(h - d)) / (2 tau sinh(2kh)); with tau = 0.5 s that
+// is 0.14 /s here. Acting everywhere, it must add that drain (within 50 %); acting only at the
+// ends (the default), it must leave the decay within 30 % of that drain of the decay without any
+// relaxation (the mode's antinodes are at the end walls, so some drain remains).
+TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
+  const Sloshing none = run_sloshing(1.7, ", relaxation_time: 0");
+  const Sloshing ends = run_sloshing(1.7, ", relaxation_time: 0.5, relaxation: ends");
+  const Sloshing all = run_sloshing(1.7, ", relaxation_time: 0.5, relaxation: everywhere");
+  ASSERT_EQ(none.lost + ends.lost + all.lost, 0u);
+  double amp = 0.0;
+  const double omega =
+      best_frequency(none.t, none.mode, 2 * std::numbers::pi / none.period_theory, &amp);
+  const double s_none = decay_rate(none, omega), s_ends = decay_rate(ends, omega),
+               s_all = decay_rate(all, omega);
+  const double kh = none.k * none.depth, kb = none.k * (none.depth - none.d_bem);
+  const double drain = std::sinh(2 * kb) / (2 * 0.5 * std::sinh(2 * kh));
+  const std::string rates = "decay rates [1/s]: none " + std::to_string(s_none) + ", ends " +
+                            std::to_string(s_ends) + ", everywhere " + std::to_string(s_all) +
+                            "; predicted drain " + std::to_string(drain);
+  std::printf("%s\n", rates.c_str());
+  EXPECT_NEAR(s_ends - s_none, 0.0, 0.3 * drain) << rates;
+  EXPECT_NEAR(s_all - s_none, drain, 0.5 * drain) << rates;
 }

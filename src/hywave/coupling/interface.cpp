@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "hywave/bem/mesh.hpp"
 #include "hywave/geometry/lattice.hpp"
@@ -185,6 +186,7 @@ HybridInterface::HybridInterface(const Case& c)
   if (c.absorber.enabled) absorber_.emplace(c);
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
+  relaxation_length_ = c.interface.relaxation == "ends" ? c.interface.relaxation_length : 0.0;
   damp_ = c.interface.short_wave_damping;
   quadratic_ = c.interface.bernoulli == "quadratic";
   const bool periodic = c.interface.mean_flow_filter == "periodic" ||
@@ -248,6 +250,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   group_rest_.resize(ng);
   group_z_.resize(ng);
   group_pinned_.resize(ng);
+  group_relax_.resize(ng);
   for (std::size_t g = 0; g < ng; ++g) {
     const std::uint32_t i = group_particles_[g];
     const Vec2 p = s.position[i];
@@ -259,7 +262,16 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     group_rest_[g] = rest_z_by_id_[id];
     group_z_[g] = p.z;
     group_pinned_[g] = p.x < x0;
+    group_relax_[g] = relaxation_weight(p.x);
   }
+}
+
+double HybridInterface::relaxation_weight(double x) const {
+  if (relaxation_length_ <= 0.0) return 1.0;
+  const double dist = std::min(x - node_x_.front(), node_x_.back() - x), half = 0.5 * relaxation_length_;
+  if (dist <= half) return 1.0;
+  if (dist >= relaxation_length_) return 0.0;
+  return 0.5 * (1.0 + std::cos(std::numbers::pi * (dist - half) / half));
 }
 
 void HybridInterface::move(ParticleSet& s, double dt) const {

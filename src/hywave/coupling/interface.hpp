@@ -26,11 +26,13 @@
 //    water with no restoring force, so a steady bias of the particle pressure (next to the end
 //    walls, say) would integrate into a growing local flow through the interface;
 //  * the row relaxes towards its height at rest with the time constant
-//    interface.relaxation_time (default 2 s): a steady circulation through the interface, which
-//    start-up transients leave behind and nothing in the linear lower region damps, would
-//    otherwise carry the Eulerian row off without bound. Against a wave of period T the
-//    relaxation shifts the row's phase by atan(T / (2 pi tau)) (4 degrees at T = 1 s), the
-//    velocities the fluid sees not at all.
+//    interface.relaxation_time (default 2 s), by default only within interface.relaxation_length
+//    of the two ends (interface.relaxation = ends): next to the end walls and under the wave
+//    maker a steady bias of the pressure otherwise makes the row sink or climb locally until
+//    particles slip through the corner. Where it acts, the relaxation is a volume source in phase
+//    with the wave pressure (the row moves less than the flux says), which drains a wave's
+//    amplitude at sinh(2k(h - d)) / (2 tau sinh(2kh)) per second: acting everywhere, it doubled
+//    the height loss along the T = 1 s channel (19.8 % per wavelength against 10.0 % without).
 //  * steady flow through the interface is filtered out (interface.mean_flow_time, tau, default
 //    10 s): the row is a membrane, and a steady bias of the rate along it (under the wave
 //    maker the mean pressure is lower than elsewhere by ~0.5 mm of head, from the mean flow the
@@ -187,8 +189,14 @@ class HybridInterface {
   /// Vertical speed of a group particle carrying velocity v: w, less a slow relaxation towards its
   /// height at rest (interface.relaxation_time; see the header).
   double shape_speed(std::size_t g, Vec2 v) const {
-    return relaxation_time_ > 0.0 ? v.z - (group_z_[g] - group_rest_[g]) / relaxation_time_ : v.z;
+    return relaxation_time_ > 0.0
+               ? v.z - group_relax_[g] * (group_z_[g] - group_rest_[g]) / relaxation_time_
+               : v.z;
   }
+  /// Weight of the relaxation at x: 1 everywhere (interface.relaxation = everywhere), or 1 within
+  /// half of interface.relaxation_length of an end of the lower region, tapering to 0 (cosine)
+  /// at the full length (relaxation = ends).
+  double relaxation_weight(double x) const;
   /// Velocity of every group particle from nodal (u, w): cubic Lagrange interpolation at its x.
   void group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
                         std::vector<Vec2>& out) const;
@@ -228,6 +236,8 @@ class HybridInterface {
   std::vector<std::int32_t> group_slot_;  // particle -> index in group_particles_ or -1
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
+  double relaxation_length_ = 0.0;  ///< 0: the relaxation acts everywhere [m]
+  std::vector<double> group_relax_;  // per group particle: relaxation_weight at its x
   bool damp_ = true;
   bool quadratic_ = true;         ///< interface.bernoulli == "quadratic"
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time

@@ -121,6 +121,10 @@ struct InterfaceSpec {
   std::string coupling = "implicit";
   /// Time constant of the row's relaxation towards z = -d (0: none) [s].
   double relaxation_time = 2.0;
+  /// Where the relaxation acts: "ends" (within relaxation_length of the lower region's ends,
+  /// tapered) or "everywhere".
+  std::string relaxation = "ends";
+  double relaxation_length = 0.3;  ///< [m]
   /// Damp the interface potential's waves shorter than ~10 nodes each step (see interface.hpp).
   bool short_wave_damping = true;
   /// Bernoulli equation that integrates the interface potential: "linear" (seed eq. 4,

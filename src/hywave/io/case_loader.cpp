@@ -286,6 +286,8 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.smoothing_width = r.integer("smoothing_width", in.smoothing_width, 1);
   in.coupling = r.choice("coupling", in.coupling, {"implicit", "explicit"});
   in.relaxation_time = r.number("relaxation_time", in.relaxation_time, at_least(0.0));
+  in.relaxation = r.choice("relaxation", in.relaxation, {"ends", "everywhere"});
+  in.relaxation_length = r.number("relaxation_length", in.relaxation_length, greater_than(0.0));
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
   in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
@@ -883,6 +885,8 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::Key << "smoothing_width" << YAML::Value << c.interface.smoothing_width;
   emit_name(out, "coupling", c.interface.coupling);
   emit_number(out, "relaxation_time", c.interface.relaxation_time);
+  emit_name(out, "relaxation", c.interface.relaxation);
+  emit_number(out, "relaxation_length", c.interface.relaxation_length);
   out << YAML::Key << "short_wave_damping" << YAML::Value << c.interface.short_wave_damping;
   emit_name(out, "bernoulli", c.interface.bernoulli);
   emit_number(out, "mean_flow_time", c.interface.mean_flow_time);
