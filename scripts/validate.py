@@ -18,6 +18,7 @@ is). PASS/FAIL of the metrics never changes the exit status; the report states t
 import argparse
 import datetime
 import json
+import math
 import os
 import platform
 import re
@@ -43,7 +44,8 @@ import waves  # noqa: E402
 import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
-CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers"]
+CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
+         "damping"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -78,6 +80,7 @@ SETTINGS = {
         "floating": {"spacing": 0.005, "eq_end": 3.0, "decay_end": 5.0, "green_end": 10.0,
                      "green_spacing": 0.01},
         "wavemakers": {"periods": 60, "spacing": 0.01},
+        "damping": {"end": 4.0, "spacing": 0.01},
     },
     "quick": {
         "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
@@ -87,8 +90,28 @@ SETTINGS = {
         "floating": {"spacing": 0.01, "eq_end": 2.0, "decay_end": 4.0, "green_end": 4.0,
                      "green_spacing": 0.02},
         "wavemakers": {"periods": 12, "spacing": 0.02},
+        "damping": {"end": 2.5, "spacing": 0.02},
     },
 }
+
+# Issue 6's study of the options that damp (or pump) a wave, on the sloshing tank: each row is
+# examples/sloshing.yaml with these --set overrides (label, overrides).
+DAMPING_OPTIONS = [
+    ("hybrid, defaults", {}),
+    ("interface.relaxation = everywhere (the default before)", {"interface.relaxation": "everywhere"}),
+    ("interface.relaxation_time = 0 (no relaxation)", {"interface.relaxation_time": 0}),
+    ("interface.smoothing = running_average (the paper's)", {"interface.smoothing": "running_average"}),
+    ("interface.smoothing = savitzky_golay", {"interface.smoothing": "savitzky_golay"}),
+    ("interface.smoothing_width = 31", {"interface.smoothing_width": 31}),
+    ("interface.coupling = explicit (the paper's)", {"interface.coupling": "explicit"}),
+    ("pressure.relaxation = 0.01", {"pressure.relaxation": 0.01}),
+    ("pressure.relaxation = 0.1", {"pressure.relaxation": 0.1}),
+    ("mps.shifting = fickian", {"mps.shifting": "fickian"}),
+    ("fluid.kinematic_viscosity = 0", {"fluid.kinematic_viscosity": 0}),
+    ("pure MPS, defaults", {"hybrid": "false"}),
+    ("pure MPS, pressure.relaxation = 0.01", {"hybrid": "false", "pressure.relaxation": 0.01}),
+    ("pure MPS, mps.shifting = fickian", {"hybrid": "false", "mps.shifting": "fickian"}),
+]
 
 
 def parse_duration(text):
@@ -1016,6 +1039,96 @@ def validate_wavemakers(r, figdir):
     return lines
 
 
+
+def damping_metrics(outdir, g=9.81, rho=1000.0):
+    """Period error, amplitude decay rate and pressure noise of a sloshing run.
+
+    Decay: a(t) = A exp(-sigma t) cos(omega t + phi) + c fitted to the mode's amplitude (least
+    squares, scipy). Pressure noise: in every particle frame from t = 0.5 s on, the fluid
+    particles away from the free surface (z < -2 l0) are fitted with the smooth field
+    P = c0 + c1 z + c2 cos(k x) cosh(k (z + h)) / cosh(k h) + c3 x (hydrostatic, the mode's
+    linear dynamic pressure, a tilt); the RMS of the residual, over rho g a, is the noise."""
+    from scipy.optimize import least_squares
+    res = waves.standing_wave_run(outdir)
+    t, a = res["t"], res["mode_amplitude"]
+    om = 2 * math.pi / res["period"]
+    fit = least_squares(lambda p: p[0] * np.exp(-p[1] * t) * np.cos(p[2] * t + p[3]) + p[4] - a,
+                        [a[0], 0.05, om, 0.0, 0.0]).x
+    sigma, omega = fit[1], fit[2]
+    period = 2 * math.pi / omega
+    length = float(hywave_io.read_case_value(outdir, "geometry.channel.length"))
+    depth = float(hywave_io.read_case_value(outdir, "geometry.channel.depth"))
+    mode = int(hywave_io.read_case_value(outdir, "geometry.channel.standing_wave.mode"))
+    amp0 = float(hywave_io.read_case_value(outdir, "geometry.channel.standing_wave.amplitude"))
+    l0 = float(hywave_io.read_case_value(outdir, "spacing"))
+    k = mode * math.pi / length
+    noise = []
+    for tf, path in hywave_io.read_pvd(outdir):
+        if tf < 0.5:
+            continue
+        f = hywave_io.read_vtu(path)
+        sel = (f["kind"] == 0) & (f.z < -2 * l0)
+        x, z, p = f.x[sel], f.z[sel], f["pressure"][sel]
+        M = np.column_stack([np.ones_like(x), z, np.cos(k * x) * np.cosh(k * (z + depth)) /
+                             np.cosh(k * depth), x])
+        c, *_ = np.linalg.lstsq(M, p, rcond=None)
+        noise.append(float(np.sqrt(np.mean((M @ c - p) ** 2))))
+    return {"period": period, "period_theory": res["period_theory"],
+            "period_error": period / res["period_theory"] - 1, "sigma": sigma,
+            "loss_per_period": 1 - math.exp(-sigma * period),
+            "noise": float(np.mean(noise)) / (rho * g * amp0) if noise else float("nan")}
+
+
+def validate_damping(r, figdir):
+    """Issue 6: which options damp the waves, measured on the sloshing tank (cheap, no wave maker,
+    no reflections): decay rate of the standing wave, its period, pressure noise, cost."""
+    cfg = SETTINGS[r.mode]["damping"]
+    case_file = "examples/sloshing.yaml"
+    lines = ["## Wave damping: the options, on a standing wave", "",
+             "The mode-2 standing wave of `examples/sloshing.yaml` (1 m x 0.5 m tank, a = 20 mm, "
+             f"hybrid d = 0.15 m), l0 = {cfg['spacing']} m, {cfg['end']} s, once per option "
+             "(each row is the case with the `--set` overrides named). A wave in a closed tank "
+             "should keep its amplitude (the viscous decay of this wave is 2 nu k^2 = 8e-5 /s), so "
+             "the decay rate sigma of a(t) = A exp(-sigma t) cos(omega t + phi), fitted to the mode's "
+             "amplitude, is the model's numerical damping (negative: the model pumps energy in). "
+             "Pressure noise: RMS of the fluid pressure about a smooth fit (hydrostatic + the "
+             "mode's linear pressure + a tilt), over rho g a, mean over the frames from t = 0.5 s. "
+             "Cost: wall time per particle and step, 1 thread, on this shared machine (indicative). "
+             "The fit's uncertainty on sigma is about +-0.02 /s (5 periods).", ""]
+    jobs = []
+    for label, sets in DAMPING_OPTIONS:
+        sets = dict(sets, spacing=cfg["spacing"])
+        jobs.append((label, "damping_" + channel_run_name(case_file, sets), sets))
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(j[1], case_file, cfg["end"], j[2])), jobs))
+    lines += ["| option | period error | sigma [1/s] | amplitude loss per period | pressure noise "
+              "[rho g a] | us per particle-step | status |", "|---|---:|---:|---:|---:|---:|---|"]
+    series = []
+    for (label, name, sets), (outdir, summ, cmd) in results:
+        if summ is None or summ.get("status") != "completed":
+            msg = summ.get("message", "no summary") if summ else "no summary"
+            lines.append(f"| {label} | - | - | - | - | - | failed: {msg} |")
+            continue
+        m = damping_metrics(outdir)
+        lines.append(f"| {label} | {100 * m['period_error']:+.2f} % | {m['sigma']:+.3f} | "
+                     f"{100 * m['loss_per_period']:+.2f} % | {m['noise']:.3f} | "
+                     f"{summ.get('us_per_particle_step', float('nan')):.2f} | completed |")
+        series.append((label, waves.standing_wave_run(outdir)))
+    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    try:
+        fig, ax = plt.subplots(figsize=(9, 4))
+        for lab, res in series[:8]:
+            ax.plot(res["t"], 1e3 * res["mode_amplitude"], lw=0.9, label=lab)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("mode-2 amplitude [mm]")
+        ax.legend(fontsize=6, ncol=2)
+        ax.set_title("Standing wave under each option (first eight rows)")
+        lines += save_figure(fig, figdir, "damping.png", "damping options", dpi=110)
+    except Exception as e:  # noqa: BLE001
+        lines += [f"(plot failed: {e})", ""]
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -1141,6 +1254,8 @@ def main(argv=None):
                 body += validate_floating(r, figdir)
             elif name == "wavemakers":
                 body += validate_wavemakers(r, figdir)
+            elif name == "damping":
+                body += validate_damping(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]
