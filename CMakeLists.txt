@@ -11,12 +11,34 @@ endif()
 
 option(HYWAVE_BUILD_TESTS "Build the test suite" ON)
 option(HYWAVE_BUILD_BENCH "Build the benchmarks" OFF)
+option(HYWAVE_BUILD_FUZZ "Build the libFuzzer harnesses of the case loader (clang only)" OFF)
+# Sanitizers for the whole build, e.g. -DHYWAVE_SANITIZE=address,undefined (make sanitize).
+set(HYWAVE_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list applied to every target")
+
+if(HYWAVE_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "HYWAVE_BUILD_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++)")
+endif()
+if(HYWAVE_BUILD_FUZZ AND NOT HYWAVE_SANITIZE)
+  set(HYWAVE_SANITIZE "address,undefined")
+endif()
+if(HYWAVE_SANITIZE)
+  # Every object is instrumented, so that a finding anywhere in the library is reported; UB is
+  # fatal (no recovery), so a test or fuzz input that triggers it fails.
+  add_compile_options(-fsanitize=${HYWAVE_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HYWAVE_SANITIZE})
+endif()
+if(HYWAVE_BUILD_FUZZ)
+  # Coverage feedback for libFuzzer in the library; the harnesses link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(ZLIB REQUIRED)  # compressed VTU frames
 
 # The library is the product: every physical module lives in hywave_core.
 file(GLOB_RECURSE HYWAVE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/hywave/*.cpp)
@@ -24,7 +46,8 @@ add_library(hywave_core ${HYWAVE_CORE_SOURCES})
 add_library(hywave::core ALIAS hywave_core)
 target_include_directories(hywave_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(hywave_core PUBLIC HYWAVE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hywave_core PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp)
+target_link_libraries(hywave_core PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp
+                      ZLIB::ZLIB)
 target_compile_options(hywave_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # hypre (Debian's libhypre-dev, MPI-based) for the algebraic multigrid pressure preconditioner.
@@ -60,4 +83,7 @@ if(HYWAVE_BUILD_TESTS)
 endif()
 if(HYWAVE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HYWAVE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -34,6 +34,13 @@ std::string human_seconds(double s) {
   return fmt::format("{:.0f}h{:02.0f}m", std::floor(s / 3600), std::fmod(s, 3600) / 60);
 }
 
+std::string human_bytes(double b) {
+  if (b < 1e3) return fmt::format("{:.0f} B", b);
+  if (b < 1e6) return fmt::format("{:.1f} kB", b / 1e3);
+  if (b < 1e9) return fmt::format("{:.1f} MB", b / 1e6);
+  return fmt::format("{:.2f} GB", b / 1e9);
+}
+
 class ProgressDisplay {
  public:
   ProgressDisplay() : tty_(isatty(fileno(stderr))) {}
@@ -161,6 +168,12 @@ int main(int argc, char** argv) {
                  c.time.dt > 0 ? "fixed" : "adaptive (CFL)", e.first_dt, e.estimated_steps);
       fmt::print("# estimated wall time: {} on {} thread(s)\n", human_seconds(e.estimated_seconds),
                  omp_get_max_threads());
+      const hywave::OutputSizeEstimate& o = e.output;
+      fmt::print("# output: {:.0f} frames of about {} ({}{}) = {}, CSV {}, total about {}\n",
+                 o.frames, human_bytes(o.frame_bytes), c.output.compression == "zlib" ? "zlib, " : "",
+                 c.output.fields.empty() ? "positions only"
+                                         : fmt::format("{} fields", c.output.fields.size()),
+                 human_bytes(o.vtu_bytes), human_bytes(o.csv_bytes), human_bytes(o.total_bytes()));
       for (const hywave::BodySpec& b : c.bodies) print_body_statics(c, b);
       for (const std::string& w : hywave::wavemakers::wave_warnings(c))
         fmt::print("# warning: {}\n", w);

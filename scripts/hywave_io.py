@@ -9,7 +9,9 @@ particles.pvd-> read_pvd(path)      : list of (time, absolute path of the .vtu)
 The VTU reader handles what hywave writes: VTK XML UnstructuredGrid, appended data with
 encoding="raw", header_type UInt64 (or UInt32), little or big endian. Each appended block is
 a byte-count header followed by the raw values; a DataArray's offset counts from the byte
-after the '_' that starts the appended data.
+after the '_' that starts the appended data. With compressor="vtkZLibDataCompressor"
+(output.compression: zlib) each block is instead a header [number of chunks, chunk size,
+size of the last chunk, compressed size of each chunk] followed by the zlib streams.
 
 Only numpy and the standard library are used (run with /usr/bin/python3).
 """
@@ -17,6 +19,7 @@ Only numpy and the standard library are used (run with /usr/bin/python3).
 import json
 import os
 import re
+import zlib
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -103,8 +106,29 @@ def _attrs(tag_text):
     return dict(_ATTR_RE.findall(tag_text))
 
 
+def _inflate_block(blob, pos, hdr_dtype, path, name):
+    """The uncompressed bytes of one vtkZLibDataCompressor block starting at `pos`."""
+    n_chunks = int(np.frombuffer(blob, dtype=hdr_dtype, count=1, offset=pos)[0])
+    head = np.frombuffer(blob, dtype=hdr_dtype, count=3 + n_chunks, offset=pos).astype(np.int64)
+    chunk, last = int(head[1]), int(head[2])
+    pos += (3 + n_chunks) * hdr_dtype.itemsize
+    parts = []
+    for k, csize in enumerate(head[3:]):
+        end = pos + int(csize)
+        if end > len(blob):
+            raise ValueError(f"{path}: DataArray {name} runs past the end of the file")
+        part = zlib.decompress(blob[pos:end])
+        want = last if (k == n_chunks - 1 and last) else chunk
+        if len(part) != want:
+            raise ValueError(f"{path}: DataArray {name}: chunk {k} inflates to {len(part)} bytes, "
+                             f"header says {want}")
+        parts.append(part)
+        pos = end
+    return b"".join(parts)
+
+
 def read_vtu(path):
-    """Read a hywave .vtu (appended raw) -> Frame."""
+    """Read a hywave .vtu (appended, raw or zlib-compressed) -> Frame."""
     with open(path, "rb") as f:
         blob = f.read()
     marker = blob.find(b"<AppendedData")
@@ -122,8 +146,9 @@ def read_vtu(path):
 
     file_tag = re.search(r"<VTKFile\b[^>]*>", header)
     fattrs = _attrs(file_tag.group(0)) if file_tag else {}
-    if "compressor" in fattrs:
-        raise ValueError(f"{path}: compressed VTU not supported")
+    compressor = fattrs.get("compressor")
+    if compressor not in (None, "vtkZLibDataCompressor"):
+        raise ValueError(f"{path}: compressor {compressor!r} not supported")
     endian = ">" if fattrs.get("byte_order", "LittleEndian") == "BigEndian" else "<"
     hdr_dtype = np.dtype(endian + VTK_TYPES[fattrs.get("header_type", "UInt32")])
 
@@ -146,11 +171,15 @@ def read_vtu(path):
         dtype = np.dtype(endian + VTK_TYPES[a["type"]])
         ncomp = int(a.get("NumberOfComponents", "1"))
         pos = data_start + int(a["offset"])
-        nbytes = int(np.frombuffer(blob, dtype=hdr_dtype, count=1, offset=pos)[0])
-        pos += hdr_dtype.itemsize
-        if pos + nbytes > len(blob):
-            raise ValueError(f"{path}: DataArray {a.get('Name')} runs past the end of the file")
-        values = np.frombuffer(blob, dtype=dtype, count=nbytes // dtype.itemsize, offset=pos)
+        if compressor:
+            raw = _inflate_block(blob, pos, hdr_dtype, path, a.get("Name"))
+            values = np.frombuffer(raw, dtype=dtype, count=len(raw) // dtype.itemsize)
+        else:
+            nbytes = int(np.frombuffer(blob, dtype=hdr_dtype, count=1, offset=pos)[0])
+            pos += hdr_dtype.itemsize
+            if pos + nbytes > len(blob):
+                raise ValueError(f"{path}: DataArray {a.get('Name')} runs past the end of the file")
+            values = np.frombuffer(blob, dtype=dtype, count=nbytes // dtype.itemsize, offset=pos)
         values = values.astype(dtype.newbyteorder("="))
         if ncomp > 1:
             values = values.reshape(-1, ncomp)

@@ -41,7 +41,12 @@ def render(outdir, out_png, time=None, frame=None, field="pressure", window=None
            dpi=150, width_in=8.0):
     fr = hywave_io.frame_at(outdir, time=time, frame=frame)
     x, z = fr.x, fr.z
-    kind = fr["kind"].astype(int)
+    # A case may leave arrays out of its frames (output.fields): without kind every particle is
+    # drawn alike; a missing colouring field is an error worth a clear message.
+    kind = fr["kind"].astype(int) if "kind" in fr else np.full(len(x), KIND_FLUID)
+    needed = {"pressure": "pressure", "velocity": "velocity", "kind": "kind"}.get(field)
+    if needed and needed not in fr:
+        raise SystemExit(f"render.py: the frames hold no '{needed}' array (output.fields of the case)")
     spacing = hywave_io.read_case_value(outdir, "spacing")
     name = hywave_io.read_case_value(outdir, "name", os.path.basename(os.path.normpath(outdir)))
     if not isinstance(spacing, float):

@@ -1,8 +1,11 @@
 #include "hywave/geometry/lattice.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <map>
 
 #include "hywave/errors.hpp"
@@ -183,8 +186,58 @@ std::vector<SolidOutline> solid_outlines(const Case& c) {
   return out;
 }
 
+namespace {
+
+/// Lattice points for_each_lattice_point_in_box visits for the box [lo, hi]; +inf when the box
+/// is not finite or lies beyond kMaxLatticeIndex spacings.
+double points_in_box(Vec2 lo, Vec2 hi, double l0) {
+  const double reach = std::max({std::abs(lo.x), std::abs(lo.z), std::abs(hi.x), std::abs(hi.z)});
+  if (!(l0 > 0.0) || !std::isfinite(reach) || !(reach / l0 <= kMaxLatticeIndex))
+    return std::numeric_limits<double>::infinity();
+  // The index range of for_each_lattice_point_in_box: floor/ceil plus one point either side.
+  const double ni = std::ceil(hi.x / l0 - 0.5) - std::floor(lo.x / l0 - 0.5) + 3.0;
+  const double nj = std::ceil(hi.z / l0 - 0.5) - std::floor(lo.z / l0 - 0.5) + 3.0;
+  return std::max(ni, 0.0) * std::max(nj, 0.0);
+}
+
+}  // namespace
+
+double lattice_points_scanned(const Case& c) {
+  const double l0 = c.spacing;
+  double total = 0.0;
+  if (c.channel.enabled) {
+    // The channel's water (fluid_blocks): from the bottom (or interface) to the crest.
+    const double bottom = c.hybrid ? -c.interface.depth : -c.channel.depth;
+    total += points_in_box({0.0, bottom},
+                           {c.channel.length, std::max(0.0, c.channel.standing_amplitude)}, l0);
+  } else {
+    for (const FluidBlock& b : c.fluid_blocks) {
+      if (b.polygon.empty()) continue;
+      Vec2 lo, hi;
+      bounding_box(b.polygon, lo, hi);
+      total += points_in_box(lo, hi, l0);
+    }
+  }
+  if (!std::isfinite(total)) return total;
+  const int default_layers = default_wall_layers(c.mps.re_number_density, c.mps.re_laplacian);
+  for (const SolidOutline& o : solid_outlines(c)) {
+    if (o.wall.points.empty()) continue;
+    const double band = (o.wall.layers > 0 ? o.wall.layers : default_layers) * l0;
+    Vec2 lo, hi;
+    bounding_box(o.wall.points, lo, hi);
+    total += points_in_box(lo - Vec2{band, band}, hi + Vec2{band, band}, l0);
+  }
+  return total;
+}
+
 ParticleSet generate_particles(const Case& c) {
   const double l0 = c.spacing;
+  const double scanned = lattice_points_scanned(c);
+  if (!(scanned <= kMaxLatticePoints))
+    throw InputError(c.source_file, 0, "spacing",
+                     fmt::format("the initial lattice would span {:.3g} points at spacing {} m "
+                                 "(at most {:.0e}); use a larger spacing or a smaller domain",
+                                 scanned, l0, kMaxLatticePoints));
   // A point on the block's boundary belongs to it when its centre is inside by a hair; this keeps
   // blocks whose edges fall on lattice lines from depending on rounding.
   std::map<LatticeIndex, Kind> points;

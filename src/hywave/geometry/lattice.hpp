@@ -49,8 +49,23 @@ std::vector<std::string> hull_edges_on_lattice(const BodySpec& b, double l0);
 /// the interface in a hybrid run).
 std::vector<FluidBlock> fluid_blocks(const Case& c);
 
+/// The most lattice points the initial arrangement may visit: generate_particles scans the
+/// bounding box of each fluid block and of each wall's particle band, so this bounds both the
+/// particle count and the work of building them. 5e7 points is far beyond what a 2D MPS run
+/// can afford (about 10^7 particles in a channel) and keeps a refused case from first
+/// allocating gigabytes.
+constexpr double kMaxLatticePoints = 5e7;
+/// Lattice indices are kept within this many spacings of the origin (exact in a double).
+constexpr double kMaxLatticeIndex = 1e12;
+
+/// The number of lattice points generate_particles would visit for `c` (the sum over the boxes
+/// it scans), computed in floating point without building anything; +inf when a box reaches
+/// beyond kMaxLatticeIndex spacings from the origin or a coordinate is not finite.
+double lattice_points_scanned(const Case& c);
+
 /// Build the particles of a case. Throws InputError (naming the case file and the block's line)
-/// when a fluid block holds no particle or a wall's solid side cannot be decided.
+/// when a fluid block holds no particle, a wall's solid side cannot be decided, or
+/// lattice_points_scanned(c) exceeds kMaxLatticePoints (checked before anything is allocated).
 ParticleSet generate_particles(const Case& c);
 
 }  // namespace hywave::geometry

@@ -221,6 +221,15 @@ struct LimitParameters {
   double x_min = 0.0, x_max = 0.0, z_min = 0.0, z_max = 0.0;
 };
 
+/// What each particle frame holds and how it is stored (io/vtu_writer.hpp).
+struct OutputSpec {
+  /// Point-data arrays of each VTU frame, names from io::vtu_field_names(); positions, cells
+  /// and the frame's time are always written.
+  std::vector<std::string> fields = {"velocity",     "pressure", "kind", "number_density",
+                                     "free_surface", "id",       "group"};
+  std::string compression = "zlib";  ///< "zlib" (vtkZLibDataCompressor) or "none"
+};
+
 struct Case {
   std::string source_file;  ///< path the case was loaded from
   std::string name;         ///< case name, used in output headers
@@ -242,6 +251,7 @@ struct Case {
   std::vector<ProbeSpec> probes;
   GaugeArraySpec gauges;
   LimitParameters limits;
+  OutputSpec output;
   int threads = 0;          ///< OpenMP threads; 0: the machine's default
 };
 

@@ -19,6 +19,7 @@
 #include "hywave/geometry/lattice.hpp"
 #include "hywave/geometry/polygon.hpp"
 #include "hywave/io/schema_reader.hpp"
+#include "hywave/io/vtu_writer.hpp"
 #include "hywave/pressure/solver.hpp"
 #include "hywave/wavemakers/linear_theory.hpp"
 
@@ -39,6 +40,13 @@ const std::vector<std::string> kShifting{"none", "fickian"};
 const std::vector<std::string> kPressureGradients{"symmetric", "minimum", "corrected_minimum"};
 const std::vector<std::string> kSolidSides{"auto", "left", "right"};
 const std::vector<std::string> kProbeKinds{"pressure", "elevation", "front"};
+
+// Sizes beyond which a case is refused rather than run: each guards a loop or an allocation
+// whose size the case file sets (docs/case-format.md, "Limits").
+constexpr int kMaxThreads = 1024;
+constexpr double kMaxSteps = 1e9;          ///< lower bound of time.end / step
+constexpr double kMaxFrames = 1e6;         ///< time.end / time.output_interval
+constexpr double kMaxProbeSamples = 1e8;   ///< time.end / time.probe_interval
 
 // ---- geometry checks -------------------------------------------------------------------------
 
@@ -161,6 +169,21 @@ void read_time(MapReader& r, TimeParameters& t) {
     r.fail("dt", fmt::format("must be <= time.end (got {} > {})", format_number(t.dt),
                              format_number(t.end)));
   }
+  // A step below the rounding of the time could never reach time.end; long before that the run
+  // would take years. The adaptive step is at most dt_max, so end / dt_max steps at least.
+  const double step = t.dt > 0.0 ? t.dt : t.dt_max;
+  if (t.end / step > kMaxSteps)
+    r.fail(t.dt > 0.0 ? "dt" : "dt_max",
+           fmt::format("time.end / {} = {:.3g} steps, more than {:.0e}", format_number(step),
+                       t.end / step, kMaxSteps));
+  if (t.end / t.output_interval > kMaxFrames)
+    r.fail("output_interval", fmt::format("time.end / output_interval = {:.3g} frames, more than "
+                                          "{:.0e}",
+                                          t.end / t.output_interval, kMaxFrames));
+  if (t.end / t.probe_interval > kMaxProbeSamples)
+    r.fail("probe_interval", fmt::format("time.end / probe_interval = {:.3g} samples, more than "
+                                         "{:.0e}",
+                                         t.end / t.probe_interval, kMaxProbeSamples));
 }
 
 /// An outline given either as `rectangle: {x: [x0, x1], z: [z0, z1]}` or as a list of points
@@ -348,6 +371,10 @@ void read_wavemaker(MapReader& r, const Case& c, WaveMakerSpec& w) {
                            : wavemakers::piston_height_to_stroke(kh);
   w.height = height.value_or(0.0);
   w.stroke = stroke ? *stroke : *height / ratio;  // Biesel (wavemakers/linear_theory.hpp)
+  if (!std::isfinite(w.stroke) || !(w.stroke > 0.0))
+    r.fail("height", fmt::format("linear theory gives no finite paddle stroke for this height at "
+                                 "kh = {:.4g} (period {} s, depth {} m); give 'stroke'",
+                                 kh, format_number(w.period), format_number(h)));
   // The paddle's largest excursion, at the top of the end wall.
   const double reach = 0.5 * w.stroke *
                        (w.type == "flap" ? (c.channel.wall_height + w.hinge_depth) / w.hinge_depth
@@ -374,6 +401,10 @@ void read_absorber(MapReader& r, const Case& c, AbsorberSpec& a) {
   a.length = length ? *length
                     : 1.5 * wavemakers::wavelength(c.wavemaker.period, c.channel.depth, c.gravity);
   a.strength = strength.value_or(2.0 * omega);
+  if (!std::isfinite(a.length) || !std::isfinite(a.strength))
+    r.fail(length ? "strength" : "length",
+           "the default from the wave maker's period is not finite; give absorber.length and "
+           "absorber.strength");
   if (a.length > 0.5 * c.channel.length)
     r.fail(length ? "length" : "",
            fmt::format("the absorbing zone ({:.4g} m{}) is longer than half the channel "
@@ -458,6 +489,12 @@ BodySpec read_body(MapReader& r, int index) {
   // A uniform body's inertia about its centroid, moved to the centre of gravity (parallel axes).
   b.inertia = inertia ? *inertia
                       : b.mass * (ap.polar_moment / ap.area + norm2(b.center_of_gravity - ap.centroid));
+  // Extreme coordinates can overflow (or a tiny hull underflow) the area integrals.
+  if (!(std::isfinite(b.mass) && b.mass > 0.0 && std::isfinite(b.inertia) && b.inertia > 0.0 &&
+        std::isfinite(b.center_of_gravity.x) && std::isfinite(b.center_of_gravity.z)))
+    r.fail("hull", fmt::format("the hull's mass properties are not finite and positive (area "
+                               "{:.3g} m^2, mass {:.3g} kg/m, inertia {:.3g} kg m^2/m)",
+                               ap.area, b.mass, b.inertia));
   return b;
 }
 
@@ -471,6 +508,12 @@ void read_gauges(MapReader& r, GaugeArraySpec& g) {
     r.fail("to", fmt::format("must not be less than from ({})", format_number(g.from)));
   if (!r.dry_run() && (g.to - g.from) / g.step > 100000)
     r.fail("step", "too many gauges (more than 100000)");
+}
+
+void read_output(MapReader& r, OutputSpec& o) {
+  o.fields = r.string_list("fields", o.fields, io::vtu_field_names());
+  o.compression = r.choice("compression", o.compression, {"zlib", "none"});
+  r.finish();
 }
 
 void read_limits(MapReader& r, LimitParameters& l) {
@@ -540,7 +583,7 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
   c.description = root.string("description", "");
   c.spacing = root.required_number("spacing", greater_than(0.0));
   c.gravity = root.number("gravity", c.gravity, at_least(0.0));
-  c.threads = root.integer("threads", c.threads, 0);
+  c.threads = root.integer("threads", c.threads, 0, kMaxThreads);
   if (auto r = root.map("fluid")) read_fluid_properties(*r, c.fluid);
   if (auto r = root.map("mps")) read_mps(*r, c.mps);
   if (auto r = root.map("pressure")) read_pressure(*r, c.pressure);
@@ -585,6 +628,8 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                             "at most half the depth of the particle region ({} m)",
                             format_number(c.channel.standing_amplitude), format_number(bottom)));
   }
+  if (!root.dry_run() && root.has("wavemaker") && !(c.gravity > 0.0))
+    root.fail("gravity", "a wave maker makes gravity waves: gravity must be > 0");
   if (auto r = root.map("wavemaker")) read_wavemaker(*r, c, c.wavemaker);
   if (auto r = root.map("absorber")) read_absorber(*r, c, c.absorber);
   if (!root.dry_run() && c.hybrid && c.interface.mean_flow_filter == "periodic" &&
@@ -620,7 +665,20 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
     c.probes.push_back(p);
   });
   if (auto r = root.map("limits")) read_limits(*r, c.limits);
+  if (auto r = root.map("output")) read_output(*r, c.output);
   root.finish();
+  if (root.dry_run()) return;
+  // Before anything is allocated: the lattice that generate_particles would scan.
+  const double scanned = geometry::lattice_points_scanned(c);
+  if (!std::isfinite(scanned))
+    root.fail("spacing", fmt::format("the geometry reaches more than {:.0e} spacings ({} m) from "
+                                     "the origin",
+                                     geometry::kMaxLatticeIndex, format_number(c.spacing)));
+  if (scanned > geometry::kMaxLatticePoints)
+    root.fail("spacing", fmt::format("the initial lattice would span {:.3g} points at this "
+                                     "spacing (at most {:.0e}); use a larger spacing or a smaller "
+                                     "domain",
+                                     scanned, geometry::kMaxLatticePoints));
 }
 
 // ---- parsing and overrides -------------------------------------------------------------------
@@ -985,6 +1043,12 @@ std::string resolved_case_yaml(const Case& c) {
     emit_pair(out, c.limits.z_min, c.limits.z_max);
     out << YAML::EndMap;
   }
+  out << YAML::EndMap;
+  out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "fields" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& f : c.output.fields) out << f;
+  out << YAML::EndSeq;
+  emit_name(out, "compression", c.output.compression);
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -266,12 +266,13 @@ std::optional<double> MapReader::optional_number(const std::string& key, const R
   return v;
 }
 
-int MapReader::integer(const std::string& key, int fallback, int min_value) {
+int MapReader::integer(const std::string& key, int fallback, int min_value, int max_value) {
   declare(key);
   const Entry* e = find(key);
   if (!e) return fallback;
   const int v = to_integer(*ctx_, e->value, key_path(key));
   if (v < min_value) fail(key, fmt::format("must be >= {} (got {})", min_value, v));
+  if (v > max_value) fail(key, fmt::format("must be <= {} (got {})", max_value, v));
   return v;
 }
 
@@ -303,6 +304,27 @@ std::string MapReader::choice(const std::string& key, const std::string& fallbac
   return v;
 }
 
+std::vector<std::string> MapReader::string_list(const std::string& key,
+                                                const std::vector<std::string>& fallback,
+                                                const std::vector<std::string>& options) {
+  declare(key);
+  const Entry* e = find(key);
+  if (!e) return fallback;
+  if (!e->value.IsSequence()) fail(key, "expected a list, got " + describe(e->value));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < e->value.size(); ++i) {
+    const YAML::Node item = e->value[i];
+    const std::string path = fmt::format("{}[{}]", key_path(key), i);
+    const std::string v = to_string(*ctx_, item, path);
+    if (std::find(options.begin(), options.end(), v) == options.end())
+      ctx_->fail(item, path, "expected one of: " + join(options));
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      ctx_->fail(item, path, "'" + v + "' is listed twice");
+    out.push_back(v);
+  }
+  return out;
+}
+
 Vec2 MapReader::pair(const std::string& key, Vec2 fallback) {
   declare(key);
   const Entry* e = find(key);
@@ -326,6 +348,9 @@ std::optional<std::vector<Vec2>> MapReader::optional_points(const std::string& k
   }
   if (e->value.size() < min_count) {
     fail(key, fmt::format("needs at least {} points (got {})", min_count, e->value.size()));
+  }
+  if (e->value.size() > kMaxPoints) {
+    fail(key, fmt::format("at most {} points (got {})", kMaxPoints, e->value.size()));
   }
   std::vector<Vec2> pts;
   for (std::size_t i = 0; i < e->value.size(); ++i) {

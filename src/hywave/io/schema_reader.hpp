@@ -6,6 +6,7 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <climits>
 #include <functional>
 #include <map>
 #include <optional>
@@ -42,6 +43,11 @@ class SourceContext {
   std::vector<std::string> known_keys_;
 };
 
+/// The most points a list of [x, z] pairs may hold (walls, polygons, hulls): the geometry checks
+/// and the lattice generation visit every edge per lattice point, and a drawn outline needs far
+/// fewer.
+constexpr std::size_t kMaxPoints = 10000;
+
 /// A numeric interval: bounds are optional, each inclusive or exclusive.
 struct Range {
   std::optional<double> lo, hi;
@@ -77,15 +83,19 @@ class MapReader {
   double number(const std::string& key, double fallback, const Range& range);
   double required_number(const std::string& key, const Range& range);
   std::optional<double> optional_number(const std::string& key, const Range& range = {});
-  int integer(const std::string& key, int fallback, int min_value);
+  int integer(const std::string& key, int fallback, int min_value, int max_value = INT_MAX);
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string required_string(const std::string& key);
+  /// A list of distinct strings, each one of `options` (the list may be empty).
+  std::vector<std::string> string_list(const std::string& key,
+                                       const std::vector<std::string>& fallback,
+                                       const std::vector<std::string>& options);
   /// A string that must be one of `options`; `fallback` empty makes the key required.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& options);
   Vec2 pair(const std::string& key, Vec2 fallback);
-  /// A required list of [x, z] pairs with at least `min_count` items.
+  /// A required list of [x, z] pairs with at least `min_count` and at most kMaxPoints items.
   std::vector<Vec2> points(const std::string& key, std::size_t min_count);
   std::optional<std::vector<Vec2>> optional_points(const std::string& key, std::size_t min_count);
   /// A nested mapping, if present (always, as a dry reader, in a dry run).

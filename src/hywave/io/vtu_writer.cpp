@@ -1,10 +1,13 @@
-// VTK XML UnstructuredGrid and collection writers. The .vtu is built in one buffer: an XML
-// header whose array offsets are known in advance, then the raw blocks copied in with memcpy.
+// VTK XML UnstructuredGrid and collection writers. Each array is first laid out as raw bytes,
+// then encoded as an appended block (raw: its UInt64 byte count and the bytes; zlib: the
+// vtkZLibDataCompressor header and one deflate stream per 32 KiB chunk); the XML header, whose
+// offsets are then known, is written in front of the blocks.
 #include "hywave/io/vtu_writer.hpp"
 
 #include <fmt/format.h>
+#include <zlib.h>
 
-#include <array>
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -22,15 +25,67 @@ static_assert(std::endian::native == std::endian::little,
 static_assert(sizeof(Kind) == 1);
 
 constexpr std::uint8_t kVtkVertex = 1;
+/// Uncompressed bytes per zlib chunk: VTK's own default block size, so that readers that
+/// inflate chunk by chunk need no more memory than for VTK's files.
+constexpr std::size_t kChunk = 32768;
 
-// One appended array: where it goes in the header and how many bytes of data it has.
+// One appended array: its XML attributes and its encoded block.
 struct Block {
   std::string_view name;
   std::string_view type;
   int components;
-  std::uint64_t bytes;
-  std::uint64_t offset = 0;  // from the byte after '_' to the block's UInt64 size header
+  std::string data;          // raw values
+  std::uint64_t offset = 0;  // from the byte after '_' to the block
 };
+
+void append_u64(std::string& out, std::uint64_t v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+/// The block as the appended section stores it.
+void encode(const std::string& data, bool compress, int level, std::string& out) {
+  if (!compress) {
+    append_u64(out, data.size());
+    out += data;
+    return;
+  }
+  // vtkZLibDataCompressor, header_type UInt64: [chunks, chunk size, size of the last chunk
+  // when partial (0 when full), compressed size of each chunk], then the chunks' zlib streams.
+  const std::size_t chunks = (data.size() + kChunk - 1) / kChunk;
+  const std::size_t header_at = out.size();
+  append_u64(out, chunks);
+  append_u64(out, kChunk);
+  append_u64(out, data.size() % kChunk);
+  out.resize(out.size() + 8 * chunks);
+  for (std::size_t k = 0; k < chunks; ++k) {
+    const std::size_t begin = k * kChunk, n = std::min(kChunk, data.size() - begin);
+    uLongf size = compressBound(static_cast<uLong>(n));
+    const std::size_t at = out.size();
+    out.resize(at + size);
+    const int rc = compress2(reinterpret_cast<Bytef*>(out.data() + at), &size,
+                             reinterpret_cast<const Bytef*>(data.data() + begin),
+                             static_cast<uLong>(n), level);
+    if (rc != Z_OK) throw std::runtime_error(fmt::format("write_vtu: zlib error {}", rc));
+    out.resize(at + size);
+    const std::uint64_t s64 = size;
+    std::memcpy(out.data() + header_at + 24 + 8 * k, &s64, 8);
+  }
+}
+
+template <class T>
+std::string bytes_of(const std::vector<T>& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+/// (x, z) pairs as (x, z, 0) triples: the tank's plane is the VTU's (x, y) plane.
+std::string triples(const std::vector<Vec2>& v) {
+  std::string out(24 * v.size(), '\0');
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double r[3] = {v[i].x, v[i].z, 0.0};
+    std::memcpy(out.data() + 24 * i, r, 24);
+  }
+  return out;
+}
 
 void append_xml_attribute_text(std::string& out, std::string_view s) {
   for (char c : s) {
@@ -58,132 +113,107 @@ void append_xml_attribute_text(std::string& out, std::string_view s) {
 
 }  // namespace
 
-std::string vtu_contents(const ParticleSet& s, double time) {
+const std::vector<std::string>& vtu_field_names() {
+  static const std::vector<std::string> names{"velocity",     "pressure", "kind", "number_density",
+                                              "free_surface", "id",       "group"};
+  return names;
+}
+
+VtuOptions vtu_options(const OutputSpec& output) {
+  VtuOptions o;
+  o.fields = output.fields;
+  o.compress = output.compression == "zlib";
+  return o;
+}
+
+std::string vtu_contents(const ParticleSet& s, double time, const VtuOptions& options) {
   const std::size_t n = s.size();
   if (s.id.size() != n || s.kind.size() != n || s.velocity.size() != n || s.pressure.size() != n ||
       s.number_density.size() != n || s.surface.size() != n || s.group.size() != n) {
     throw std::invalid_argument("write_vtu: the particle arrays differ in size");
   }
-  const std::uint64_t n64 = n;
-
-  // Order here is the order of the blocks in the appended section: field data, point data,
-  // points, cells.
-  enum {
-    kTime,
-    kVelocity,
-    kPressure,
-    kKind,
-    kDensity,
-    kSurface,
-    kId,
-    kGroup,
-    kPoints,
-    kConn,
-    kOffsets,
-    kTypes,
-    kCount
+  for (const std::string& f : options.fields) {
+    const auto& all = vtu_field_names();
+    if (std::find(all.begin(), all.end(), f) == all.end())
+      throw std::invalid_argument("write_vtu: unknown field '" + f + "'");
+  }
+  auto wanted = [&](std::string_view name) {
+    return std::find(options.fields.begin(), options.fields.end(), name) != options.fields.end();
   };
-  std::array<Block, kCount> b = {{
-      {"TIME", "Float64", 1, 8},
-      {"velocity", "Float64", 3, 24 * n64},
-      {"pressure", "Float64", 1, 8 * n64},
-      {"kind", "UInt8", 1, n64},
-      {"number_density", "Float64", 1, 8 * n64},
-      {"free_surface", "UInt8", 1, n64},
-      {"id", "Int64", 1, 8 * n64},
-      {"group", "Int32", 1, 4 * n64},
-      {"Points", "Float64", 3, 24 * n64},
-      {"connectivity", "Int64", 1, 8 * n64},
-      {"offsets", "Int64", 1, 8 * n64},
-      {"types", "UInt8", 1, n64},
-  }};
-  std::uint64_t appended_bytes = 0;
-  for (Block& blk : b) {
-    blk.offset = appended_bytes;
-    appended_bytes += sizeof(std::uint64_t) + blk.bytes;
+
+  // The blocks in the order of the appended section: field data, point data (in the order of
+  // vtu_field_names), points, cells.
+  std::vector<Block> field, point, points, cells;
+  field.push_back({"TIME", "Float64", 1, std::string(reinterpret_cast<const char*>(&time), 8)});
+  if (wanted("velocity")) point.push_back({"velocity", "Float64", 3, triples(s.velocity)});
+  if (wanted("pressure")) point.push_back({"pressure", "Float64", 1, bytes_of(s.pressure)});
+  if (wanted("kind")) point.push_back({"kind", "UInt8", 1, bytes_of(s.kind)});
+  if (wanted("number_density"))
+    point.push_back({"number_density", "Float64", 1, bytes_of(s.number_density)});
+  if (wanted("free_surface")) point.push_back({"free_surface", "UInt8", 1, bytes_of(s.surface)});
+  if (wanted("id")) point.push_back({"id", "Int64", 1, bytes_of(s.id)});
+  if (wanted("group")) point.push_back({"group", "Int32", 1, bytes_of(s.group)});
+  points.push_back({"Points", "Float64", 3, triples(s.position)});
+  {
+    std::vector<std::int64_t> conn(n), offs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      conn[i] = static_cast<std::int64_t>(i);
+      offs[i] = static_cast<std::int64_t>(i) + 1;
+    }
+    cells.push_back({"connectivity", "Int64", 1, bytes_of(conn)});
+    cells.push_back({"offsets", "Int64", 1, bytes_of(offs)});
+    cells.push_back({"types", "UInt8", 1, std::string(n, static_cast<char>(kVtkVertex))});
+  }
+
+  std::string appended;
+  for (auto* group : {&field, &point, &points, &cells}) {
+    for (Block& blk : *group) {
+      blk.offset = appended.size();
+      encode(blk.data, options.compress, options.compression_level, appended);
+      blk.data = std::string();  // release the raw copy early
+    }
   }
 
   std::string out;
-  out.reserve(2048 + appended_bytes);
+  out.reserve(2048 + appended.size());
   auto it = std::back_inserter(out);
-  auto array_tag = [&](const Block& blk, std::string_view indent) {
-    fmt::format_to(it, "{}<DataArray type=\"{}\" Name=\"{}\"", indent, blk.type, blk.name);
-    if (blk.components != 1) fmt::format_to(it, " NumberOfComponents=\"{}\"", blk.components);
-    if (blk.name == "TIME") out += " NumberOfTuples=\"1\"";
-    fmt::format_to(it, " format=\"appended\" offset=\"{}\"/>\n", blk.offset);
+  auto array_tags = [&](const std::vector<Block>& blocks, std::string_view indent) {
+    for (const Block& blk : blocks) {
+      fmt::format_to(it, "{}<DataArray type=\"{}\" Name=\"{}\"", indent, blk.type, blk.name);
+      if (blk.components != 1) fmt::format_to(it, " NumberOfComponents=\"{}\"", blk.components);
+      if (blk.name == "TIME") out += " NumberOfTuples=\"1\"";
+      fmt::format_to(it, " format=\"appended\" offset=\"{}\"/>\n", blk.offset);
+    }
   };
 
   out +=
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
-      " header_type=\"UInt64\">\n"
+      " header_type=\"UInt64\"";
+  if (options.compress) out += " compressor=\"vtkZLibDataCompressor\"";
+  out +=
+      ">\n"
       "  <UnstructuredGrid>\n"
       "    <FieldData>\n";
-  array_tag(b[kTime], "      ");
+  array_tags(field, "      ");
   out += "    </FieldData>\n";
   fmt::format_to(it, "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
-  out += "      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-  for (int k = kVelocity; k <= kGroup; ++k) array_tag(b[k], "        ");
+  out += "      <PointData";
+  if (wanted("pressure")) out += " Scalars=\"pressure\"";
+  if (wanted("velocity")) out += " Vectors=\"velocity\"";
+  out += ">\n";
+  array_tags(point, "        ");
   out += "      </PointData>\n      <Points>\n";
-  array_tag(b[kPoints], "        ");
+  array_tags(points, "        ");
   out += "      </Points>\n      <Cells>\n";
-  for (int k = kConn; k <= kTypes; ++k) array_tag(b[k], "        ");
+  array_tags(cells, "        ");
   out +=
       "      </Cells>\n"
       "    </Piece>\n"
       "  </UnstructuredGrid>\n"
       "  <AppendedData encoding=\"raw\">\n"
       "_";
-
-  // Binary section: each block is its UInt64 byte count followed by the data.
-  const std::size_t base = out.size();
-  out.resize(base + appended_bytes);
-  char* const data = out.data() + base;
-  auto header = [&](int k) {
-    std::memcpy(data + b[k].offset, &b[k].bytes, sizeof(std::uint64_t));
-    return data + b[k].offset + sizeof(std::uint64_t);
-  };
-  auto copy = [&](int k, const void* src) {
-    char* dst = header(k);
-    if (b[k].bytes > 0) std::memcpy(dst, src, b[k].bytes);
-  };
-
-  copy(kTime, &time);
-  {
-    char* dst = header(kVelocity);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double v[3] = {s.velocity[i].x, s.velocity[i].z, 0.0};
-      std::memcpy(dst + 24 * i, v, 24);
-    }
-  }
-  copy(kPressure, s.pressure.data());
-  copy(kKind, s.kind.data());
-  copy(kDensity, s.number_density.data());
-  copy(kSurface, s.surface.data());
-  copy(kId, s.id.data());
-  copy(kGroup, s.group.data());
-  {
-    char* dst = header(kPoints);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double r[3] = {s.position[i].x, s.position[i].z, 0.0};
-      std::memcpy(dst + 24 * i, r, 24);
-    }
-  }
-  {
-    char* conn = header(kConn);
-    char* offs = header(kOffsets);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::int64_t c = static_cast<std::int64_t>(i);
-      const std::int64_t o = c + 1;
-      std::memcpy(conn + 8 * i, &c, 8);
-      std::memcpy(offs + 8 * i, &o, 8);
-    }
-  }
-  {
-    char* types = header(kTypes);
-    if (n > 0) std::memset(types, kVtkVertex, n);
-  }
-
+  out += appended;
   out +=
       "\n"
       "  </AppendedData>\n"
@@ -191,8 +221,9 @@ std::string vtu_contents(const ParticleSet& s, double time) {
   return out;
 }
 
-void write_vtu(const std::filesystem::path& p, const ParticleSet& s, double time) {
-  write_file_atomic(p, vtu_contents(s, time));
+void write_vtu(const std::filesystem::path& p, const ParticleSet& s, double time,
+               const VtuOptions& options) {
+  write_file_atomic(p, vtu_contents(s, time, options));
 }
 
 PvdWriter::PvdWriter(std::filesystem::path path)

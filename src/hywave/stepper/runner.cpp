@@ -177,7 +177,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   auto write_frame = [&] {
     const auto t0 = Clock::now();
     const std::string name = fmt::format("frames/particles_{:06d}.vtu", frame++);
-    io::write_vtu(out / name, sim.particles(), sim.time());
+    io::write_vtu(out / name, sim.particles(), sim.time(), io::vtu_options(c.output));
     pvd.add_frame(sim.time(), out / name);
     probe_csv.flush();
     if (bodies_csv) bodies_csv->flush();
@@ -314,6 +314,9 @@ CaseEstimate estimate_case(const Case& c) {
     dt = std::min(c.time.dt_max, c.time.cfl * c.spacing / std::max(u, 1e-12));
   }
   e.estimated_steps = c.time.end / dt;
+  // The frame at t = 0 (a still lattice compresses far better than the frames that follow).
+  const double first_frame =
+      double(io::vtu_contents(sim.particles(), sim.time(), io::vtu_options(c.output)).size());
   // Time a few steps of this case on this machine and scale; the very first steps, from rest
   // and a cold pressure guess, are left out of the timing.
   for (int k = 0; k < 4; ++k) sim.advance(sim.next_dt());
@@ -321,6 +324,7 @@ CaseEstimate estimate_case(const Case& c) {
   const int timed_steps = 4;
   for (int k = 0; k < timed_steps; ++k) sim.advance(sim.next_dt());
   e.estimated_seconds = seconds_since(t0) / timed_steps * e.estimated_steps;
+  e.output = predict_output_size(c, sim, first_frame);  // the later frames from this state
   return e;
 }
 

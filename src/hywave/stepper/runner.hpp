@@ -7,6 +7,7 @@
 
 #include "hywave/io/case.hpp"
 #include "hywave/stepper/mps_simulation.hpp"
+#include "hywave/stepper/output_size.hpp"
 
 namespace hywave {
 
@@ -54,6 +55,7 @@ struct CaseEstimate {
   double first_dt = 0.0;  ///< [s]
   double estimated_steps = 0.0;
   double estimated_seconds = 0.0;  ///< wall time from a few timed steps, times the steps [s]
+  OutputSizeEstimate output;       ///< what the run will write (stepper/output_size.hpp)
 };
 CaseEstimate estimate_case(const Case& c);
 
