@@ -35,12 +35,14 @@ test: build
 
 # AddressSanitizer and UndefinedBehaviorSanitizer: any report fails its test (UB is not
 # recovered from). tests/lsan.supp names the only leaks ignored: those of OpenMPI's start-up,
-# which hypre's MPI initialisation triggers and the library cannot free.
+# which hypre's MPI initialisation triggers and the library cannot free; to attribute them,
+# malloc stacks are unwound fully and OpenMPI keeps its plugins loaded until exit.
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYWAVE_SANITIZE=address,undefined $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	cd $(SAN_BUILD) && \
-	  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
+	  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:fast_unwind_on_malloc=0 \
+	  OMPI_MCA_mca_base_component_disable_dlclose=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -L '$(SAN_LABELS)' -LE heavy

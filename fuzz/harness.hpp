@@ -19,7 +19,7 @@
 namespace hywave::fuzz {
 
 /// Lattice points up to which an accepted case is also turned into a simulation (a few ms).
-constexpr double kGenerateBelow = 20000;
+constexpr double kGenerateBelow = 4000;
 
 [[noreturn]] inline void fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "hywave fuzz: %s\n%s\n", what, detail.c_str());

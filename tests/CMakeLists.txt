@@ -26,4 +26,9 @@ if(HYWAVE_SYSTEM_PYTHON)
   add_test(NAME Scripts.WavesGodaSuzuki
            COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_waves.py)
   set_tests_properties(Scripts.WavesGodaSuzuki PROPERTIES LABELS unit TIMEOUT 60)
+  # hywave_io reads the frames the CLI writes, raw and zlib-compressed alike.
+  add_test(NAME Scripts.HywaveIoReadsFrames
+           COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_hywave_io.py
+                   $<TARGET_FILE:hywave>)
+  set_tests_properties(Scripts.HywaveIoReadsFrames PROPERTIES LABELS regression TIMEOUT 120)
 endif()

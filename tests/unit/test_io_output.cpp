@@ -274,7 +274,8 @@ std::vector<T> values(const VtuFile& f, const std::string& name) {
   EXPECT_NE(it, f.arrays.end()) << name;
   if (it == f.arrays.end()) return {};
   std::vector<T> v(it->second.bytes.size() / sizeof(T));
-  std::memcpy(v.data(), it->second.bytes.data(), v.size() * sizeof(T));
+  // An empty vector's data() may be null, which memcpy must not be given even for 0 bytes.
+  if (!v.empty()) std::memcpy(v.data(), it->second.bytes.data(), v.size() * sizeof(T));
   return v;
 }
 
