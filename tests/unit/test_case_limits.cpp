@@ -99,15 +99,16 @@ TEST(CaseLoaderLimits, TooManyPointsInAnOutline) {
 }
 
 TEST(CaseLoaderLimits, ThreadCount) {
-  // omp_set_num_threads(2000000000) made the first parallel region fail to start its threads.
+  // The CLI passes the count to omp_set_num_threads: two billion threads were asked of OpenMP.
   expect_refused(kChannel, {"threads=2000000000"},
                  {0, "threads", "must be <= 1024 (got 2000000000)"});
   EXPECT_EQ(load_case_from_string(kChannel, "case.yaml", {"threads=1024"}).threads, 1024);
 }
 
 TEST(CaseLoaderLimits, StepsFramesAndProbeSamples) {
-  // A fixed step below the rounding of t never reaches time.end; an output interval below it
-  // made the runner's "next frame" loop spin for ever.
+  // A fixed step below the rounding of t never reaches time.end; with an output interval of
+  // 1e-20 s the runner's "next frame" loop spun for ever after the second frame (main's hywave
+  // run on the dam break: still spinning after 10 min, deaf to SIGTERM).
   expect_refused(kChannel, {"time.dt=1e-20"}, {0, "time.dt", "steps, more than 1e+09"});
   expect_refused(kChannel, {"time.dt_max=1e-12"}, {0, "time.dt_max", "steps, more than 1e+09"});
   expect_refused(kChannel, {"time.output_interval=1e-20"},
