@@ -14,7 +14,7 @@ function(hywave_test_tier tier timeout)
     set(extra_env ENVIRONMENT_MODIFICATION ${ARGN})
   endif()
   add_executable(hywave_${tier}_tests ${SOURCES})
-  target_link_libraries(hywave_${tier}_tests PRIVATE hywave::core GTest::gtest_main)
+  target_link_libraries(hywave_${tier}_tests PRIVATE hywave::core GTest::gtest_main ZLIB::ZLIB)
   target_compile_definitions(hywave_${tier}_tests PRIVATE
     HYWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HYWAVE_CLI="$<TARGET_FILE:hywave>")
   gtest_discover_tests(hywave_${tier}_tests
@@ -34,4 +34,9 @@ if(HYWAVE_SYSTEM_PYTHON)
   add_test(NAME Scripts.WavesGodaSuzuki
            COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_waves.py)
   set_tests_properties(Scripts.WavesGodaSuzuki PROPERTIES LABELS unit TIMEOUT 60)
+  # hywave_io reads the frames the CLI writes, raw and zlib-compressed alike.
+  add_test(NAME Scripts.HywaveIoReadsFrames
+           COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_hywave_io.py
+                   $<TARGET_FILE:hywave>)
+  set_tests_properties(Scripts.HywaveIoReadsFrames PROPERTIES LABELS regression TIMEOUT 120)
 endif()
