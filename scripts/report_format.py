@@ -10,8 +10,10 @@ def fmt_s(s):
     """Seconds as '12.3 s', '4 min 5 s' or '2 h 10 min'; '?' when unknown."""
     if s is None or not math.isfinite(s):
         return "?"
-    if s < 60:
+    if round(s, 1) < 60:
         return f"{s:.1f} s"
-    if s < 7200:
-        return f"{int(s // 60)} min {s % 60:.0f} s"
-    return f"{int(s // 3600)} h {(s % 3600) / 60:.0f} min"
+    if round(s) < 7200:
+        whole = int(round(s))  # round first, so 299.6 s reads 5 min 0 s, not 4 min 60 s
+        return f"{whole // 60} min {whole % 60} s"
+    minutes = int(round(s / 60))
+    return f"{minutes // 60} h {minutes % 60} min"
