@@ -1041,7 +1041,8 @@ def validate_wavemakers(r, figdir):
 
 
 def damping_metrics(outdir, g=9.81, rho=1000.0):
-    """Period error, amplitude decay rate and pressure noise of a sloshing run.
+    """Period error, amplitude decay rate and pressure noise of a sloshing run (with the
+    standing-wave analysis they start from, under "standing").
 
     Decay: a(t) = A exp(-sigma t) cos(omega t + phi) + c fitted to the mode's amplitude (least
     squares, scipy). Pressure noise: in every particle frame from t = 0.5 s on, the fluid
@@ -1073,7 +1074,7 @@ def damping_metrics(outdir, g=9.81, rho=1000.0):
                              np.cosh(k * depth), x])
         c, *_ = np.linalg.lstsq(M, p, rcond=None)
         noise.append(float(np.sqrt(np.mean((M @ c - p) ** 2))))
-    return {"period": period, "period_theory": res["period_theory"],
+    return {"standing": res, "period": period, "period_theory": res["period_theory"],
             "period_error": period / res["period_theory"] - 1, "sigma": sigma,
             "loss_per_period": 1 - math.exp(-sigma * period),
             "noise": float(np.mean(noise)) / (rho * g * amp0) if noise else float("nan")}
@@ -1113,7 +1114,7 @@ def validate_damping(r, figdir):
         lines.append(f"| {label} | {100 * m['period_error']:+.2f} % | {m['sigma']:+.3f} | "
                      f"{100 * m['loss_per_period']:+.2f} % | {m['noise']:.3f} | "
                      f"{summ.get('us_per_particle_step', float('nan')):.2f} | completed |")
-        series.append((label, waves.standing_wave_run(outdir)))
+        series.append((label, m["standing"]))
     lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
     try:
         fig, ax = plt.subplots(figsize=(9, 4))

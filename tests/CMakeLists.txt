@@ -15,6 +15,7 @@ function(hywave_test_tier tier timeout)
   endif()
   add_executable(hywave_${tier}_tests ${SOURCES})
   target_link_libraries(hywave_${tier}_tests PRIVATE hywave::core GTest::gtest_main ZLIB::ZLIB)
+  target_include_directories(hywave_${tier}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(hywave_${tier}_tests PRIVATE
     HYWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HYWAVE_CLI="$<TARGET_FILE:hywave>")
   gtest_discover_tests(hywave_${tier}_tests

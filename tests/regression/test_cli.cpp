@@ -1,5 +1,7 @@
 // The command-line program end to end: exit codes, messages, and what it writes (or does not).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <csignal>
@@ -7,34 +9,24 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "hywave/io/case_loader.hpp"
+#include "support/test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = hywave::test_support::CommandResult;
 
+/// The CLI with these arguments.
 Result run(const std::string& args) {
-  const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return hywave::test_support::run_command(std::string(HYWAVE_CLI) + " " + args);
 }
 
+/// An emptied scratch path (not created: some tests need the CLI to create it).
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hywave_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
+  return hywave::test_support::scratch_path("cli", name);
 }
 
 std::string write_case(const fs::path& dir, const std::string& name, const std::string& text) {
@@ -44,12 +36,7 @@ std::string write_case(const fs::path& dir, const std::string& name, const std::
   return p.string();
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return hywave::test_support::read_file(p); }
 
 const char* kSmallCase =
     "name: small\n"
@@ -137,19 +124,19 @@ TEST(Cli, RunWritesEveryOutput) {
   EXPECT_DOUBLE_EQ(c.time.end, 0.04);
   // Frames at t = 0, 0.02, 0.04.
   std::size_t frames = 0;
-  for (const auto& e : fs::directory_iterator(out / "frames")) frames += e.path().extension() == ".vtu";
+  for (const auto& e : fs::directory_iterator(out / "frames"))
+    frames += e.path().extension() == ".vtu";
   EXPECT_EQ(frames, 3u);
   fs::remove_all(dir);
 }
 
 TEST(Cli, UnstableRunFailsWithExitThreeAndASummary) {
   const fs::path dir = temp_dir("unstable");
-  const std::string file = write_case(
-      dir, "falling.yaml",
-      "spacing: 0.02\n"
-      "time: {end: 2.0}\n"
-      "geometry:\n"
-      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n");
+  const std::string file = write_case(dir, "falling.yaml",
+                                      "spacing: 0.02\n"
+                                      "time: {end: 2.0}\n"
+                                      "geometry:\n"
+                                      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n");
   const fs::path out = dir / "out";
   const auto r = run("run " + file + " -o " + out.string());
   EXPECT_EQ(r.code, 3) << r.output;

@@ -11,18 +11,14 @@
 
 #include "hywave/io/case_loader.hpp"
 #include "hywave/stepper/runner.hpp"
+#include "support/test_support.hpp"
 
 namespace hywave {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hywave_outsize_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test_support::scratch_path("outsize", name); }
 
 struct Folder {
   double bytes = 0, vtu_bytes = 0;

@@ -24,6 +24,7 @@
 #include "hywave/io/case_loader.hpp"
 #include "hywave/io/checkpoint.hpp"
 #include "hywave/stepper/runner.hpp"
+#include "support/test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace hywave;
@@ -55,19 +56,10 @@ const char* kChannelCase =
     "    moorings: [{attachment: [1.0, 0.0], anchor: [0.6, 0.0], stiffness: 20, pretension: 2}]\n";
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hywave_restart_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hywave::test_support::scratch_dir("restart", name);
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return hywave::test_support::read_file(p); }
 
 std::string write_case(const fs::path& dir, const std::string& name, const std::string& text) {
   const fs::path p = dir / name;
@@ -380,19 +372,11 @@ TEST(RestartCrash, KilledAtRandomMomentsLeavesWholeFilesAndContinuesToTheSameOut
 
 namespace {
 
-struct Cli {
-  int code;
-  std::string output;
-};
+using Cli = hywave::test_support::CommandResult;
 
+/// `hywave run` with these arguments.
 Cli run_cli(const std::string& args) {
-  const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return hywave::test_support::run_command(std::string(HYWAVE_CLI) + " run " + args);
 }
 
 const char* kSmallCase =

@@ -15,10 +15,12 @@
 #include "hywave/errors.hpp"
 #include "hywave/geometry/lattice.hpp"
 #include "hywave/io/case_loader.hpp"
+#include "support/test_support.hpp"
 
 namespace hywave {
 namespace {
 
+/// What a refused case must report (file not checked: overrides are named "--set").
 struct Refusal {
   int line;
   std::string key;
@@ -27,14 +29,7 @@ struct Refusal {
 
 void expect_refused(const std::string& text, const std::vector<std::string>& overrides,
                     const Refusal& want) {
-  try {
-    load_case_from_string(text, "case.yaml", overrides);
-    ADD_FAILURE() << "accepted; expected " << want.key << ": " << want.message << "\n" << text;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), want.line) << e.what();
-    EXPECT_EQ(e.key(), want.key) << e.what();
-    EXPECT_NE(e.message().find(want.message), std::string::npos) << e.what();
-  }
+  test_support::expect_load_error(text, overrides, {"", want.line, want.key, want.message});
 }
 
 const std::string kChannel =

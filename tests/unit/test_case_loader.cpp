@@ -13,6 +13,7 @@
 
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
+#include "support/test_support.hpp"
 
 namespace hywave {
 namespace {
@@ -58,24 +59,11 @@ std::string edited(const std::string& from, const std::string& to) {
   return s;
 }
 
-struct Expected {
-  std::string file;
-  int line;
-  std::string key;
-  std::string message;  ///< must occur in the message
-};
+using Expected = test_support::LoadError;
 
 void expect_error(const std::string& text, const std::vector<std::string>& overrides,
                   const Expected& want) {
-  try {
-    load(text, overrides);
-    ADD_FAILURE() << "no error; expected " << want.key << ": " << want.message;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), want.file) << e.what();
-    EXPECT_EQ(e.line(), want.line) << e.what();
-    EXPECT_EQ(e.key(), want.key) << e.what();
-    EXPECT_NE(e.message().find(want.message), std::string::npos) << e.what();
-  }
+  test_support::expect_load_error(text, overrides, want);
 }
 
 void expect_error(const std::string& text, const Expected& want) { expect_error(text, {}, want); }

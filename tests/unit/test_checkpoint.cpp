@@ -20,26 +20,16 @@
 #include "hywave/io/checkpoint.hpp"
 #include "hywave/io/vtu_writer.hpp"
 #include "hywave/stepper/mps_simulation.hpp"
+#include "support/test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace hywave;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hywave_ckpt_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return test_support::scratch_dir("ckpt", name); }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return test_support::read_file(p); }
 
 void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 

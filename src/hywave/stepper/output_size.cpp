@@ -3,25 +3,25 @@
 // and the change of the data over the run (compressibility, digits) are estimated.
 #include "hywave/stepper/output_size.hpp"
 
-#include "hywave/io/checkpoint.hpp"
-#include "hywave/stepper/runner.hpp"
-
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "hywave/io/atomic_file.hpp"
 #include "hywave/io/case_loader.hpp"
+#include "hywave/io/checkpoint.hpp"
 #include "hywave/io/vtu_writer.hpp"
 #include "hywave/probes/probes.hpp"
 #include "hywave/stepper/mps_simulation.hpp"
+#include "hywave/stepper/runner.hpp"
 
 namespace hywave {
 
 namespace {
 
 /// Bytes of one row of a CSV with these values at time t, as io::CsvWriter formats it.
-double row_bytes(double t, const std::vector<double>& values, std::size_t columns) {
+double row_bytes(double t, std::span<const double> values, std::size_t columns) {
   io::CsvWriter w("", std::vector<std::string>(columns, "c"));
   const std::size_t header = w.text().size();
   w.add_row(t, values);
@@ -65,20 +65,7 @@ OutputSizeEstimate predict_output_size(const Case& c, const MpsSimulation& sim,
     // A bodies.csv row: the body's index, pose, velocities, loads and deck water; from the
     // state of each body (digits as in the run's rows).
     for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
-      const auto& body = sim.bodies()[b];
-      const auto& l = body.loads();
-      const std::vector<double> row = {double(b),
-                                       body.position().x,
-                                       body.position().z,
-                                       body.angle(),
-                                       body.velocity().x,
-                                       body.velocity().z,
-                                       body.angular_velocity(),
-                                       l.fluid_force.x,
-                                       l.fluid_force.z,
-                                       l.fluid_moment,
-                                       l.mooring_x,
-                                       body.deck_water(sim.particles(), c.spacing)};
+      const auto row = bodies_csv_row(sim, b, c.spacing);
       e.csv_bytes += e.probe_samples * row_bytes(t, row, row.size());
     }
     e.csv_bytes += 80.0;                                                // header
@@ -86,10 +73,8 @@ OutputSizeEstimate predict_output_size(const Case& c, const MpsSimulation& sim,
   }
   if (const auto* in = sim.hybrid_interface()) {
     double per_frame = 0.0;
-    for (std::size_t k = 0; k < in->node_x().size(); ++k) {
-      const Vec2 v = in->velocity_at(in->node_x()[k]);
-      per_frame += row_bytes(t, {in->node_x()[k], in->node_phi(k), v.x, v.z}, 4);
-    }
+    for (std::size_t k = 0; k < in->node_x().size(); ++k)
+      per_frame += row_bytes(t, interface_csv_row(*in, k), 4);
     e.csv_bytes += 20.0 + e.frames * per_frame;
   }
   // case.yaml and probes.json exactly; summary.json is about a kilobyte.

@@ -105,8 +105,7 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
 
 void check_output_folder(const Case& c, const std::filesystem::path& outdir, bool force) {
   std::error_code ec;
-  if (force || !std::filesystem::is_directory(outdir, ec) ||
-      std::filesystem::is_empty(outdir, ec))
+  if (force || !std::filesystem::is_directory(outdir, ec) || std::filesystem::is_empty(outdir, ec))
     return;
   std::string previous;  // name of the case whose results the folder holds
   {
@@ -127,6 +126,28 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
                        : fmt::format("output folder holds the results of case '{}', not '{}'; use "
                                      "--force to overwrite them, or choose another folder with -o",
                                      previous, c.name));
+}
+
+std::array<double, 12> bodies_csv_row(const MpsSimulation& sim, std::size_t b, double spacing) {
+  const auto& body = sim.bodies()[b];
+  const auto& l = body.loads();
+  return {double(b),
+          body.position().x,
+          body.position().z,
+          body.angle(),
+          body.velocity().x,
+          body.velocity().z,
+          body.angular_velocity(),
+          l.fluid_force.x,
+          l.fluid_force.z,
+          l.fluid_moment,
+          l.mooring_x,
+          body.deck_water(sim.particles(), spacing)};
+}
+
+std::array<double, 4> interface_csv_row(const coupling::HybridInterface& in, std::size_t n) {
+  const Vec2 v = in.velocity_at(in.node_x()[n]);
+  return {in.node_x()[n], in.node_phi(n), v.x, v.z};
 }
 
 std::string checkpoint_case_text(const Case& c) {
@@ -258,9 +279,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   std::unique_ptr<io::CsvWriter> bodies_csv;
   if (!sim.bodies().empty())
     bodies_csv = std::make_unique<io::CsvWriter>(
-        out / "bodies.csv",
-        std::vector<std::string>{"body", "x", "z", "theta", "u", "w", "omega", "fx", "fz", "my",
-                                 "mooring_fx", "deck_water"});
+        out / "bodies.csv", std::vector<std::string>{"body", "x", "z", "theta", "u", "w", "omega",
+                                                     "fx", "fz", "my", "mooring_fx", "deck_water"});
   // Every CSV of the run, in the checkpoint's order.
   std::vector<io::CsvWriter*> csvs{&probe_csv};
   if (interface_csv) csvs.push_back(interface_csv.get());
@@ -346,11 +366,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     probe_csv.flush();
     if (bodies_csv) bodies_csv->flush();
     if (const auto* in = sim.hybrid_interface()) {
-      for (std::size_t n = 0; n < in->node_x().size(); ++n) {
-        const Vec2 v = in->velocity_at(in->node_x()[n]);
-        const double row[4] = {in->node_x()[n], in->node_phi(n), v.x, v.z};
-        interface_csv->add_row(sim.time(), row);
-      }
+      for (std::size_t n = 0; n < in->node_x().size(); ++n)
+        interface_csv->add_row(sim.time(), interface_csv_row(*in, n));
       interface_csv->flush();
     }
     sim.phase_times().output += seconds_since(t0);
@@ -359,23 +376,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     const auto t0 = Clock::now();
     probe_set.sample(sim.particles(), values);
     probe_csv.add_row(sim.time(), values);
-    for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
-      const auto& body = sim.bodies()[b];
-      const auto& l = body.loads();
-      const double row[12] = {double(b),
-                              body.position().x,
-                              body.position().z,
-                              body.angle(),
-                              body.velocity().x,
-                              body.velocity().z,
-                              body.angular_velocity(),
-                              l.fluid_force.x,
-                              l.fluid_force.z,
-                              l.fluid_moment,
-                              l.mooring_x,
-                              body.deck_water(sim.particles(), c.spacing)};
-      bodies_csv->add_row(sim.time(), row);
-    }
+    for (std::size_t b = 0; b < sim.bodies().size(); ++b)
+      bodies_csv->add_row(sim.time(), bodies_csv_row(sim, b, c.spacing));
     sim.phase_times().output += seconds_since(t0);
   };
   // The CSVs are flushed first, so that the files on disk begin with what the checkpoint

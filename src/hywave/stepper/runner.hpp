@@ -1,6 +1,7 @@
 // A whole run: the time loop around MpsSimulation, with output frames, probes, a progress
 // callback and a summary that is written whatever happens.
 #pragma once
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -43,6 +44,13 @@ inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 /// The case as a checkpoint records it, to tell whether a restart continues the same run: the
 /// resolved case with time.end, threads and time.checkpoint_interval blanked out.
 std::string checkpoint_case_text(const Case& c);
+
+/// One row of bodies.csv for body b of `sim` (after the time column): body, x, z, theta, u, w,
+/// omega, fx, fz, my, mooring_fx, deck_water. The runner writes it; `hywave check` sizes it.
+std::array<double, 12> bodies_csv_row(const MpsSimulation& sim, std::size_t b, double spacing);
+
+/// One row of interface.csv for node n of the lower region (after the time column): x, phi, u, w.
+std::array<double, 4> interface_csv_row(const coupling::HybridInterface& in, std::size_t n);
 
 struct RunResult {
   bool completed = false;
