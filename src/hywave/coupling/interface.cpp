@@ -187,6 +187,12 @@ HybridInterface::HybridInterface(const Case& c)
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
   relaxation_length_ = c.interface.relaxation == "ends" ? c.interface.relaxation_length : 0.0;
+  // The left zone starts past the wave maker's footprint: the plunger's wedge covers
+  // 0 <= x <= width, a piston or flap sweeps half its stroke about x = 0.
+  relaxation_left_extra_ = 0.0;
+  if (c.wavemaker.enabled)
+    relaxation_left_extra_ =
+        c.wavemaker.type == "plunger" ? c.wavemaker.width : 0.5 * c.wavemaker.stroke;
   damp_ = c.interface.short_wave_damping;
   quadratic_ = c.interface.bernoulli == "quadratic";
   const bool periodic = c.interface.mean_flow_filter == "periodic" ||
@@ -268,7 +274,8 @@ void HybridInterface::build_layout(const ParticleSet& s) {
 
 double HybridInterface::relaxation_weight(double x) const {
   if (relaxation_length_ <= 0.0) return 1.0;
-  const double dist = std::min(x - node_x_.front(), node_x_.back() - x), half = 0.5 * relaxation_length_;
+  const double dist = std::min(x - node_x_.front() - relaxation_left_extra_, node_x_.back() - x);
+  const double half = 0.5 * relaxation_length_;
   if (dist <= half) return 1.0;
   if (dist >= relaxation_length_) return 0.0;
   return 0.5 * (1.0 + std::cos(std::numbers::pi * (dist - half) / half));

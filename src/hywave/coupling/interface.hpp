@@ -27,7 +27,8 @@
 //    walls, say) would integrate into a growing local flow through the interface;
 //  * the row relaxes towards its height at rest with the time constant
 //    interface.relaxation_time (default 2 s), by default only within interface.relaxation_length
-//    of the two ends (interface.relaxation = ends): next to the end walls and under the wave
+//    of the two ends, the left one measured from the wave maker's far edge
+//    (interface.relaxation = ends): next to the end walls and under the wave
 //    maker a steady bias of the pressure otherwise makes the row sink or climb locally until
 //    particles slip through the corner. Where it acts, the relaxation is a volume source in phase
 //    with the wave pressure (the row moves less than the flux says), which drains a wave's
@@ -195,7 +196,8 @@ class HybridInterface {
   }
   /// Weight of the relaxation at x: 1 everywhere (interface.relaxation = everywhere), or 1 within
   /// half of interface.relaxation_length of an end of the lower region, tapering to 0 (cosine)
-  /// at the full length (relaxation = ends).
+  /// at the full length (relaxation = ends); at the left end the zone is measured from the
+  /// wave maker's far edge (plunger: its width; piston, flap: half the stroke).
   double relaxation_weight(double x) const;
   /// Velocity of every group particle from nodal (u, w): cubic Lagrange interpolation at its x.
   void group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
@@ -237,6 +239,7 @@ class HybridInterface {
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
   double relaxation_length_ = 0.0;  ///< 0: the relaxation acts everywhere [m]
+  double relaxation_left_extra_ = 0.0;  ///< wave maker's footprint added to the left zone [m]
   std::vector<double> group_relax_;  // per group particle: relaxation_weight at its x
   bool damp_ = true;
   bool quadratic_ = true;         ///< interface.bernoulli == "quadratic"

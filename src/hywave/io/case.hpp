@@ -121,7 +121,8 @@ struct InterfaceSpec {
   std::string coupling = "implicit";
   /// Time constant of the row's relaxation towards z = -d (0: none) [s].
   double relaxation_time = 2.0;
-  /// Where the relaxation acts: "ends" (within relaxation_length of the lower region's ends,
+  /// Where the relaxation acts: "ends" (within relaxation_length of the lower region's ends, the
+  /// left one measured from the wave maker's far edge,
   /// tapered) or "everywhere".
   std::string relaxation = "ends";
   double relaxation_length = 0.3;  ///< [m]
