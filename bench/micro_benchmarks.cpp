@@ -15,10 +15,12 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,6 +30,7 @@
 #include "hywave/bem/mesh.hpp"
 #include "hywave/bem/solver.hpp"
 #include "hywave/coupling/interface.hpp"
+#include "hywave/io/atomic_file.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/mps/stages.hpp"
 #include "hywave/pressure/ppe.hpp"
@@ -332,6 +335,33 @@ void BM_StreamTriad(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * std::int64_t(n) * 24);
 }
 
+/// One output frame of a long hybrid run's interface.csv (500 nodes, rows t,x,phi,u,w) added and
+/// flushed after `frames` frames are already in the file: io::CsvWriter appends, so the time per
+/// frame must not grow with the file (it rewrote the whole file at each flush before, a cost
+/// proportional to the frames so far). The file is in the system's temporary folder.
+void BM_CsvFrameFlush(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   fmt::format("hywave_bench_csv_{}", static_cast<long>(::getpid()));
+  std::filesystem::create_directories(dir);
+  io::CsvWriter csv(dir / "interface.csv", {"x", "phi", "u", "w"});
+  const int nodes = 500;
+  double t = 0.0;
+  auto frame = [&] {
+    for (int k = 0; k < nodes; ++k) {
+      const double x = 0.01 * k, v[4] = {x, 1e-3 * std::sin(6.0 * x - t), 0.1 * std::cos(x + t),
+                                         -0.05 * std::sin(x - 2.0 * t)};
+      csv.add_row(t, v);
+    }
+    csv.flush();
+    t += 0.1;
+  };
+  for (long f = 0; f < state.range(0); ++f) frame();
+  for (auto _ : state) frame();
+  state.SetItemsProcessed(state.iterations() * nodes);
+  state.counters["file_MB"] = double(csv.size()) / 1e6;
+  std::filesystem::remove_all(dir);
+}
+
 void mps_sizes(benchmark::internal::Benchmark* b) {
   b->ArgName("fluid");
   for (long n : {10000L, 40000L, 160000L, 640000L}) b->Arg(n);
@@ -353,6 +383,8 @@ BENCHMARK(BM_PpeMatvec)->Apply(mps_sizes);
 BENCHMARK(BM_StreamTriad)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BemSolve)->Apply(bem_sizes);
 BENCHMARK(BM_BemVelocityResponse)->Apply(bem_sizes);
+BENCHMARK(BM_CsvFrameFlush)->ArgName("frames")->Arg(10)->Arg(2000)->UseRealTime()->Unit(
+    benchmark::kMillisecond);
 
 }  // namespace
 

@@ -31,9 +31,7 @@ COLUMNS = ["t", "body", "x", "z", "theta", "u", "w", "omega", "fx", "fz", "my", 
 def read_bodies(outdir):
     """bodies.csv -> {name: {column: array}} (names from bodies.json)."""
     path = os.path.join(outdir, "bodies.csv")
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    header, data = hywave_io.read_csv_table(path)
     with open(os.path.join(outdir, "bodies.json")) as f:
         meta = json.load(f)["bodies"]
     out = {}

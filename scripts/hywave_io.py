@@ -16,6 +16,7 @@ size of the last chunk, compressed size of each chunk] followed by the zlib stre
 Only numpy and the standard library are used (run with /usr/bin/python3).
 """
 
+import io
 import json
 import os
 import re
@@ -35,12 +36,22 @@ def _resolve(path, name):
     return os.path.join(path, name) if os.path.isdir(path) else path
 
 
+def read_csv_table(path):
+    """A hywave CSV -> (header names, 2-D float array of its rows). The file is appended to row
+    by row, so a run killed during an append can leave a partial last row: only whole lines
+    (ending in a newline) are read."""
+    with open(path) as f:
+        text = f.read()
+    text = text[:text.rfind("\n") + 1]
+    header, _, body = text.partition("\n")
+    data = np.loadtxt(io.StringIO(body), delimiter=",", ndmin=2) if body.strip() else np.zeros((0, 0))
+    return header.strip().split(","), data
+
+
 def read_probes(path):
     """probes.csv (or its folder) -> dict column name -> 1-D float array, in file order."""
     path = _resolve(path, "probes.csv")
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    header, data = read_csv_table(path)
     if data.size == 0:
         return {name: np.zeros(0) for name in header}
     if data.shape[1] != len(header):

@@ -96,7 +96,7 @@ def plot_interface(outdir, dest, written):
     path = os.path.join(outdir, "interface.csv")
     if not os.path.exists(path):
         return
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    _, data = hywave_io.read_csv_table(path)
     if data.size == 0:
         return
     t, x, phi = data[:, 0], data[:, 1], data[:, 2]

@@ -207,8 +207,9 @@ class JsonCheck {
   std::size_t i_ = 0;
 };
 
-/// Every file of a run's folder is whole: CSV lines all have the header's column count and end
-/// with a newline, JSON parses, VTU/PVD end with their closing tag, case.yaml loads, the
+/// Every file of a run's folder is whole: CSV lines all have the header's column count (a CSV
+/// is appended to, so a kill during an append may leave its last row partly written; that row
+/// is left out of the check, as a restart cuts it off; io/atomic_file.hpp), JSON parses, VTU/PVD end with their closing tag, case.yaml loads, the
 /// checkpoint passes its own checks. Temporary files of an interrupted atomic write may stand
 /// beside them (the next run removes them); their number is returned.
 int expect_whole_files(const fs::path& dir) {
@@ -223,11 +224,11 @@ int expect_whole_files(const fs::path& dir) {
     }
     const std::string ext = p.extension().string();
     if (ext == ".csv") {
-      if (text.empty() || text.back() != '\n') {
-        ADD_FAILURE() << p << " is empty or ends mid-line";
+      if (text.find('\n') == std::string::npos) {
+        ADD_FAILURE() << p << " has no whole header line";
         continue;
       }
-      std::istringstream lines(text);
+      std::istringstream lines(text.substr(0, text.rfind('\n') + 1));
       std::string line;
       std::getline(lines, line);
       const auto columns = std::count(line.begin(), line.end(), ',');

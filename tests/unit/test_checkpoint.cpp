@@ -171,19 +171,29 @@ TEST(Checkpoint, FileChecksMagicVersionLengthAndHash) {
 
 TEST(Checkpoint, CsvAndPvdResumeFromEarlierText) {
   const fs::path dir = temp_dir("resume");
-  io::CsvWriter a(dir / "p.csv", {"x", "y"});
+  io::CsvWriter a(dir / "a.csv", {"x", "y"});
   const double r1[2] = {1.0, 2.0}, r2[2] = {0.1, -3.0};
   a.add_row(0.0, r1);
   a.add_row(0.5, r2);
-  const std::string mid = a.text();
+  a.flush();
+  const std::string mid = read(dir / "a.csv");
+  EXPECT_EQ(a.size(), mid.size());
+  EXPECT_EQ(a.hash(), io::fnv1a64(mid));
   a.add_row(1.0, r1);
-  // A restarted writer takes the text of the checkpoint and goes on from it exactly.
-  io::CsvWriter b(dir / "p.csv", {"x", "y"});
+  a.flush();
+  // A restarted writer takes the text of the checkpoint and goes on from it exactly; what
+  // followed that text on disk (rows of the run after its checkpoint) is replaced.
+  std::ofstream(dir / "b.csv", std::ios::binary) << mid << "9,9,9\n";
+  io::CsvWriter b(dir / "b.csv", {"x", "y"});
   b.resume(mid);
   EXPECT_EQ(b.rows(), 2u);
+  EXPECT_EQ(b.hash(), io::fnv1a64(mid));
   b.add_row(1.0, r1);
-  EXPECT_EQ(b.text(), a.text());
-  io::CsvWriter c(dir / "p.csv", {"x", "z"});
+  b.flush();
+  EXPECT_EQ(read(dir / "b.csv"), read(dir / "a.csv"));
+  EXPECT_EQ(b.size(), a.size());
+  EXPECT_EQ(b.hash(), a.hash());
+  io::CsvWriter c(dir / "c.csv", {"x", "z"});
   EXPECT_THROW(c.resume(mid), std::invalid_argument);                            // another header
   EXPECT_THROW(b.resume(mid.substr(0, mid.size() - 2)), std::invalid_argument);  // torn row
 

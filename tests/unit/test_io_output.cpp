@@ -20,6 +20,7 @@
 
 #include "hywave/errors.hpp"
 #include "hywave/io/atomic_file.hpp"
+#include "hywave/io/checksum.hpp"
 #include "hywave/io/json.hpp"
 #include "hywave/io/vtu_writer.hpp"
 
@@ -145,13 +146,28 @@ TEST_F(IoOutputTest, CsvRoundTripsExactly) {
   EXPECT_EQ(k, rows.size());
   EXPECT_EQ(csv.rows(), rows.size());
 
-  // A later flush rewrites the whole file with the new rows.
+  // A later flush appends the new rows to what is on disk, and leaves the rest alone.
+  const std::string before = read_all(p);
   const double more[2] = {7.0, 8.0};
   csv.add_row(2.5, more);
   csv.flush();
+  csv.flush();  // nothing new: nothing written
   const std::string text = read_all(p);
-  EXPECT_EQ(text, csv.text());
-  EXPECT_TRUE(text.ends_with("\n2.5,7,8\n")) << text;
+  EXPECT_EQ(text, before + "2.5,7,8\n");
+  EXPECT_EQ(csv.size(), text.size());
+  EXPECT_EQ(csv.hash(), fnv1a64(text));
+  EXPECT_EQ(CsvWriter::row_text(2.5, more), "2.5,7,8\n");
+  EXPECT_EQ(CsvWriter::header_text({"eta_1", "p,\"2\""}), "t,eta_1,\"p,\"\"2\"\"\"\n");
+}
+
+TEST_F(IoOutputTest, CsvAppendFailsLoudlyWhenTheFileWasRemoved) {
+  CsvWriter csv(dir_ / "a.csv", {"a"});
+  const double one[1] = {1.0};
+  csv.add_row(0.0, one);
+  csv.flush();
+  fs::remove(dir_ / "a.csv");
+  csv.add_row(0.1, one);
+  EXPECT_THROW(csv.flush(), IoError);
 }
 
 TEST_F(IoOutputTest, CsvRejectsRowOfWrongWidth) {

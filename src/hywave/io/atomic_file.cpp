@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "hywave/errors.hpp"
+#include "hywave/io/checksum.hpp"
 
 namespace hywave::io {
 namespace {
@@ -142,14 +143,29 @@ std::size_t remove_stale_temp_files(const std::filesystem::path& dir) {
   return removed;
 }
 
-CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
-    : path_(std::move(path)), columns_(std::move(columns)) {
-  buffer_ += 't';
-  for (const std::string& c : columns_) {
-    buffer_ += ',';
-    append_csv_field(buffer_, c);
+std::string CsvWriter::header_text(const std::vector<std::string>& columns) {
+  std::string out = "t";
+  for (const std::string& c : columns) {
+    out += ',';
+    append_csv_field(out, c);
   }
-  buffer_ += '\n';
+  out += '\n';
+  return out;
+}
+
+std::string CsvWriter::row_text(double t, std::span<const double> values) {
+  std::string out;
+  auto it = std::back_inserter(out);
+  fmt::format_to(it, "{}", t);
+  for (double v : values) fmt::format_to(it, ",{}", v);
+  out += '\n';
+  return out;
+}
+
+CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
+    : path_(std::move(path)), columns_(std::move(columns)), pending_(header_text(columns_)) {
+  size_ = pending_.size();
+  hash_ = fnv1a64(pending_);
 }
 
 void CsvWriter::add_row(double t, std::span<const double> values) {
@@ -157,24 +173,46 @@ void CsvWriter::add_row(double t, std::span<const double> values) {
     throw std::invalid_argument(fmt::format("{}: row has {} values, the file has {} columns",
                                             path_.string(), values.size(), columns_.size()));
   }
-  auto out = std::back_inserter(buffer_);
-  fmt::format_to(out, "{}", t);
-  for (double v : values) fmt::format_to(out, ",{}", v);
-  buffer_ += '\n';
+  const std::string row = row_text(t, values);
+  pending_ += row;
+  size_ += row.size();
+  hash_ = fnv1a64(row, hash_);
   ++rows_;
 }
 
 void CsvWriter::resume(std::string text) {
-  const std::size_t header = buffer_.find('\n') + 1;  // "t,<columns>\n"
-  if (text.size() < header || text.compare(0, header, buffer_, 0, header) != 0 ||
+  const std::string header = header_text(columns_);
+  if (text.size() < header.size() || text.compare(0, header.size(), header) != 0 ||
       text.back() != '\n')
     throw std::invalid_argument(fmt::format(
         "{}: the text to resume from does not start with the header '{}' or ends mid-line",
-        path_.string(), buffer_.substr(0, header - 1)));
+        path_.string(), header.substr(0, header.size() - 1)));
   rows_ = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) - 1;
-  buffer_ = std::move(text);
+  size_ = text.size();
+  hash_ = fnv1a64(text);
+  pending_ = std::move(text);
+  on_disk_ = false;
 }
 
-void CsvWriter::flush() const { write_file_atomic(path_, buffer_); }
+void CsvWriter::flush() {
+  if (!on_disk_) {
+    write_file_atomic(path_, pending_);
+    on_disk_ = true;
+  } else if (!pending_.empty()) {
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd < 0) throw_io(path_, "cannot open for appending", errno);
+    try {
+      write_all(fd, pending_, path_);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    const int rc = ::fdatasync(fd), err = errno;
+    if (::close(fd) != 0 && rc == 0) throw_io(path_, "close failed", errno);
+    if (rc != 0) throw_io(path_, "fdatasync failed", err);
+  }
+  pending_.clear();
+  if (pending_.capacity() > (std::size_t{1} << 20)) pending_.shrink_to_fit();  // a resumed text
+}
 
 }  // namespace hywave::io

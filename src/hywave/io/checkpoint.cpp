@@ -35,15 +35,6 @@ void append_array(CheckpointWriter& w, std::string& out, std::span<const T> v) {
 }
 }  // namespace
 
-std::uint64_t fnv1a64(std::string_view data) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : data) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 void CheckpointWriter::u8(std::uint8_t v) { data_.push_back(static_cast<char>(v)); }
 void CheckpointWriter::i32(std::int32_t v) { append(data_, v); }
 void CheckpointWriter::i64(std::int64_t v) { append(data_, v); }

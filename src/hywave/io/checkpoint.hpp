@@ -23,14 +23,13 @@
 #include <vector>
 
 #include "hywave/geometry/vec2.hpp"
+#include "hywave/io/checksum.hpp"
 
 namespace hywave::io {
 
 /// Bumped whenever what a checkpoint holds changes; a file of another version is refused.
 inline constexpr std::uint32_t kCheckpointVersion = 1;
 
-/// FNV-1a, 64 bit (Fowler, Noll, Vo): a checksum that finds torn or altered data.
-std::uint64_t fnv1a64(std::string_view data);
 
 /// Bytes of the file header in front of the payload.
 inline constexpr std::size_t kCheckpointHeaderSize = 8 + 4 + 8 + 8;

@@ -21,16 +21,13 @@ namespace hywave {
 namespace {
 
 /// Bytes of one row of a CSV with these values at time t, as io::CsvWriter formats it.
-double row_bytes(double t, std::span<const double> values, std::size_t columns) {
-  io::CsvWriter w("", std::vector<std::string>(columns, "c"));
-  const std::size_t header = w.text().size();
-  w.add_row(t, values);
-  return static_cast<double>(w.text().size() - header);
+double row_bytes(double t, std::span<const double> values) {
+  return static_cast<double>(io::CsvWriter::row_text(t, values).size());
 }
 
 /// Bytes of the CSV header for these column names.
 double header_bytes(const std::vector<std::string>& columns) {
-  return static_cast<double>(io::CsvWriter("", columns).text().size());
+  return static_cast<double>(io::CsvWriter::header_text(columns).size());
 }
 
 }  // namespace
@@ -59,14 +56,14 @@ OutputSizeEstimate predict_output_size(const Case& c, const MpsSimulation& sim,
   std::vector<double> values;
   probe_set.sample(sim.particles(), values);
   e.csv_bytes = header_bytes(probe_set.names()) +
-                e.probe_samples * row_bytes(t, values, probe_set.names().size());
+                e.probe_samples * row_bytes(t, values);
 
   if (!sim.bodies().empty()) {
     // A bodies.csv row: the body's index, pose, velocities, loads and deck water; from the
     // state of each body (digits as in the run's rows).
     for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
       const auto row = bodies_csv_row(sim, b, c.spacing);
-      e.csv_bytes += e.probe_samples * row_bytes(t, row, row.size());
+      e.csv_bytes += e.probe_samples * row_bytes(t, row);
     }
     e.csv_bytes += 80.0;                                                // header
     e.other_bytes += 200.0 * static_cast<double>(sim.bodies().size());  // bodies.json
@@ -74,7 +71,7 @@ OutputSizeEstimate predict_output_size(const Case& c, const MpsSimulation& sim,
   if (const auto* in = sim.hybrid_interface()) {
     double per_frame = 0.0;
     for (std::size_t k = 0; k < in->node_x().size(); ++k)
-      per_frame += row_bytes(t, interface_csv_row(*in, k), 4);
+      per_frame += row_bytes(t, interface_csv_row(*in, k));
     e.csv_bytes += 20.0 + e.frames * per_frame;
   }
   // case.yaml and probes.json exactly; summary.json is about a kilobyte.

@@ -201,7 +201,7 @@ CheckpointHead read_head(io::CheckpointReader& r) {
 }
 
 /// A CSV file of the run as the checkpoint left it: its first `size` bytes, of hash `hash`. The
-/// files only ever grow by rows between flushes (CsvWriter rewrites the whole file each time),
+/// files only ever grow by rows between flushes (CsvWriter appends them),
 /// and the checkpoint is written after they are flushed, so whatever happened to the run after
 /// the checkpoint (killed, stopped, went on), the file on disk still begins with those bytes.
 /// Keeping the length and hash instead of the text keeps the checkpoint's size independent of
@@ -406,8 +406,8 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     w.u64(csvs.size());
     for (const io::CsvWriter* csv : csvs) {
       w.string(csv->path().filename().string());
-      w.u64(csv->text().size());
-      w.u64(io::fnv1a64(csv->text()));
+      w.u64(csv->size());
+      w.u64(csv->hash());
     }
     sim.save_state(w);
     io::write_checkpoint_file(checkpoint_file, w);
