@@ -45,7 +45,7 @@ import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
-         "damping"]
+         "damping", "interface_depth"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -84,6 +84,7 @@ SETTINGS = {
                      "green_spacing": 0.01},
         "wavemakers": {"periods": 60, "spacing": 0.01},
         "damping": {"end": 4.0, "spacing": 0.01},
+        "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.2, 0.25, 0.3]},
     },
     "quick": {
         "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
@@ -94,6 +95,7 @@ SETTINGS = {
                      "green_spacing": 0.02},
         "wavemakers": {"periods": 12, "spacing": 0.02},
         "damping": {"end": 2.5, "spacing": 0.02},
+        "interface_depth": {"end": 7.0, "spacing": 0.02, "depths": [0.15, 0.25]},
     },
 }
 
@@ -1137,6 +1139,60 @@ def validate_damping(r, figdir):
     return lines
 
 
+def validate_interface_depth(r):
+    """The hybrid T = 1.0 s, h = 0.5 m channel with the interface at several depths d, and pure
+    MPS (d = h): how the wave's height loss and wavelength depend on where the lower region
+    starts, and what each costs. The d = 0.15 m and pure-MPS runs are the channel section's
+    (same name and arguments, so validate.py reuses them when they are current)."""
+    cfg = SETTINGS[r.mode]["interface_depth"]
+    case_file = "examples/channel_T1.0_h0.5.yaml"
+    lines = ["## Wave damping against the interface depth (hybrid T = 1.0 s channel)", "",
+             f"`{case_file}` (h = 0.5 m, plunger A = 2.5 cm), l0 = {cfg['spacing']} m, "
+             f"{cfg['end']:g} s, with `interface.depth` d as listed; d = h is pure MPS "
+             "(`hybrid=false`). Wavelength and height decay per wavelength from the gauge array as "
+             "in the channel section (scripts/waves.py). The lower region's share of the wave's "
+             "kinetic energy, sinh(2k(h - d)) / sinh(2kh) from linear theory, says how much of the "
+             "wave the BEM carries. Wall time on 1 thread of this shared machine (indicative; "
+             "runs two at a time).", ""]
+    k = waves.dispersion(1.0, 0.5)["k"]
+    jobs = []
+    for d in cfg["depths"]:
+        sets = {"spacing": cfg["spacing"]}
+        name = channel_run_name(case_file, {})
+        if abs(d - 0.15) > 1e-12:
+            sets["interface.depth"] = d
+            name = channel_run_name(case_file, {"interface.depth": d})
+        jobs.append((d, name, sets))
+    if r.mode != "quick":
+        jobs.append((0.5, "channel_T1.0_h0.5_pure_mps", {"spacing": cfg["spacing"], "hybrid": "false"}))
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(j[1], case_file, cfg["end"], j[2])), jobs))
+    lines += ["| d [m] | lower region's kinetic-energy share | particles | wall time | wavelength error | "
+              "height decay per wavelength | mean H [mm] | status |",
+              "|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for (d, name, sets), (outdir, summ, cmd) in results:
+        share = math.sinh(2 * k * (0.5 - d)) / math.sinh(2 * k * 0.5)
+        if summ is None or summ.get("status") != "completed":
+            msg = summ.get("message", "no summary") if summ else "no summary"
+            lines.append(f"| {d:g} | {share:.3f} | - | - | - | - | - | failed: {msg} |")
+            continue
+        try:
+            res = waves.analyse_run(outdir)
+        except Exception as e:  # noqa: BLE001 - reported in the table
+            res = {"error": str(e)}
+        if "wavelength" not in res:
+            lines.append(f"| {d:g} | {share:.3f} | {summ['n_particles']['total']} | "
+                         f"{fmt_s(summ['wall_time_s'])} | - | - | - | analysis: "
+                         f"{res.get('error', 'no clean gauge window')} |")
+            continue
+        lines.append(f"| {d:g} | {share:.3f} | {summ['n_particles']['total']} | "
+                     f"{fmt_s(summ['wall_time_s'])} | {100 * res['wavelength_error']:+.2f} % | "
+                     f"{100 * res.get('height_decay_per_wavelength', float('nan')):.2f} % | "
+                     f"{1e3 * res.get('mean_height', float('nan')):.1f} | completed |")
+    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -1264,6 +1320,8 @@ def main(argv=None):
                 body += validate_wavemakers(r, figdir)
             elif name == "damping":
                 body += validate_damping(r, figdir)
+            elif name == "interface_depth":
+                body += validate_interface_depth(r)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]

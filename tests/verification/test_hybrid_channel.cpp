@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "hywave/geometry/lattice.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/probes/probes.hpp"
 #include "hywave/stepper/mps_simulation.hpp"
@@ -147,7 +148,20 @@ struct Sloshing {
   std::vector<double> t, mode;
   double period_theory = 0.0, depth = 0.0, k = 0.0, d_bem = 0.0;
   std::size_t lost = 0;
+  double row_shift = 0.0;  // mean height of the interface row at the end less at the start [m]
 };
+
+/// Mean height of the interface row's particles (the wall row of the interface group).
+double row_mean_height(const ParticleSet& s) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Wall && s.group[i] == geometry::kInterfaceGroup) {
+      sum += s.position[i].z;
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
 
 Sloshing run_sloshing(double end, const std::string& interface_keys) {
   const double lx = 1.0;
@@ -170,6 +184,7 @@ Sloshing run_sloshing(double end, const std::string& interface_keys) {
   std::vector<double> xs;
   for (double x = 0.025; x < lx; x += 0.05) xs.push_back(x);
   double next = 0.0;
+  const double row_start = row_mean_height(sim.particles());
   while (sim.time() < c.time.end) {
     sim.advance(sim.next_dt());
     if (sim.time() >= next) {
@@ -189,6 +204,7 @@ Sloshing run_sloshing(double end, const std::string& interface_keys) {
     }
   }
   out.lost = sim.lost_particles();
+  out.row_shift = row_mean_height(sim.particles()) - row_start;
   return out;
 }
 
@@ -263,4 +279,14 @@ TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
   std::printf("%s\n", rates.c_str());
   EXPECT_NEAR(s_ends - s_none, 0.0, 0.3 * drain) << rates;
   EXPECT_NEAR(s_all - s_none, drain, 0.5 * drain) << rates;
+}
+
+// interface.relaxation_volume = conserved: the relaxation reshapes the row but moves no water
+// through it, so the row's mean height stays where it started (the BEM's flux through the
+// interface sums to zero; the free relaxation raised the row's mean by about 1.4 mm in the
+// first second of this wave, pushing the end zones back up against the flux there).
+TEST(HybridChannel, ConservedRelaxationMovesNoWaterThroughTheInterface) {
+  const Sloshing r = run_sloshing(1.0, ", relaxation_volume: conserved");
+  ASSERT_EQ(r.lost, 0u);
+  EXPECT_LT(std::abs(r.row_shift), 1e-4) << "row mean moved by " << r.row_shift << " m";
 }

@@ -187,6 +187,7 @@ HybridInterface::HybridInterface(const Case& c)
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
   relaxation_length_ = c.interface.relaxation == "ends" ? c.interface.relaxation_length : 0.0;
+  relaxation_conserves_volume_ = c.interface.relaxation_volume == "conserved";
   // The left zone starts past the wave maker's footprint: the plunger's wedge covers
   // 0 <= x <= width, a piston or flap sweeps half its stroke about x = 0.
   relaxation_left_extra_ = 0.0;
@@ -269,6 +270,20 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     group_z_[g] = p.z;
     group_pinned_[g] = p.x < x0;
     group_relax_[g] = relaxation_weight(p.x);
+  }
+  // The relaxation's mean speed over the row's free particles (they stand evenly spaced in x):
+  // taken off every group particle's relaxation, it leaves the row's volume flux to the BEM.
+  relax_mean_ = 0.0;
+  if (relaxation_conserves_volume_ && relaxation_time_ > 0.0) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::uint32_t i : row_particles_) {
+      const auto g = static_cast<std::size_t>(group_slot_[i]);
+      if (group_pinned_[g]) continue;
+      sum += group_relax_[g] * (group_z_[g] - group_rest_[g]);
+      ++count;
+    }
+    if (count > 0) relax_mean_ = sum / static_cast<double>(count);
   }
 }
 

@@ -190,9 +190,9 @@ class HybridInterface {
   /// Vertical speed of a group particle carrying velocity v: w, less a slow relaxation towards its
   /// height at rest (interface.relaxation_time; see the header).
   double shape_speed(std::size_t g, Vec2 v) const {
-    return relaxation_time_ > 0.0
-               ? v.z - group_relax_[g] * (group_z_[g] - group_rest_[g]) / relaxation_time_
-               : v.z;
+    if (relaxation_time_ <= 0.0) return v.z;
+    const double offset = group_relax_[g] * (group_z_[g] - group_rest_[g]);
+    return v.z - (group_pinned_[g] ? offset : offset - relax_mean_) / relaxation_time_;
   }
   /// Weight of the relaxation at x: 1 everywhere (interface.relaxation = everywhere), or 1 within
   /// half of interface.relaxation_length of an end of the lower region, tapering to 0 (cosine)
@@ -241,6 +241,8 @@ class HybridInterface {
   double relaxation_length_ = 0.0;  ///< 0: the relaxation acts everywhere [m]
   double relaxation_left_extra_ = 0.0;  ///< wave maker's footprint added to the left zone [m]
   std::vector<double> group_relax_;  // per group particle: relaxation_weight at its x
+  bool relaxation_conserves_volume_ = true;  ///< interface.relaxation_volume == "conserved"
+  double relax_mean_ = 0.0;  // mean of group_relax_ (z - rest) over the free row [m]
   bool damp_ = true;
   bool quadratic_ = true;         ///< interface.bernoulli == "quadratic"
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time

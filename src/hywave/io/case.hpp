@@ -126,6 +126,10 @@ struct InterfaceSpec {
   /// tapered) or "everywhere".
   std::string relaxation = "ends";
   double relaxation_length = 0.3;  ///< [m]
+  /// "conserved": the relaxation's net volume flux along the row is taken out again evenly
+  /// along the whole row, so it moves no water into or out of the particle region; "free":
+  /// not (the row's mean height then drifts; see coupling/interface.hpp).
+  std::string relaxation_volume = "free";
   /// Damp the interface potential's waves shorter than ~10 nodes each step (see interface.hpp).
   bool short_wave_damping = true;
   /// Bernoulli equation that integrates the interface potential: "linear" (seed eq. 4,

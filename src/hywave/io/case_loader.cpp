@@ -311,6 +311,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.relaxation_time = r.number("relaxation_time", in.relaxation_time, at_least(0.0));
   in.relaxation = r.choice("relaxation", in.relaxation, {"ends", "everywhere"});
   in.relaxation_length = r.number("relaxation_length", in.relaxation_length, greater_than(0.0));
+  in.relaxation_volume = r.choice("relaxation_volume", in.relaxation_volume, {"conserved", "free"});
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
   in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
@@ -945,6 +946,7 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "relaxation_time", c.interface.relaxation_time);
   emit_name(out, "relaxation", c.interface.relaxation);
   emit_number(out, "relaxation_length", c.interface.relaxation_length);
+  emit_name(out, "relaxation_volume", c.interface.relaxation_volume);
   out << YAML::Key << "short_wave_damping" << YAML::Value << c.interface.short_wave_damping;
   emit_name(out, "bernoulli", c.interface.bernoulli);
   emit_number(out, "mean_flow_time", c.interface.mean_flow_time);
