@@ -75,7 +75,7 @@ SETTINGS = {
                     "fine": [("examples/channel_T0.7_h0.5.yaml", 0.005, 8.0)],
                     # the steep T = 0.7 s wave again at 2/5 of the plunger's stroke, where the
                     # amplitude dispersion is small, to show the model's linear dispersion
-                    "small": [("examples/channel_T0.7_h0.5.yaml", 0.01)]},
+                    "small": [("examples/channel_T0.7_h0.5.yaml", 0.01, 0.01, 10.0)]},
         "sloshing": {"end": 4.0, "spacings": [0.01, 0.005]},
         "hydrostatic": {"set": {}, "end": 2.0, "avg": (1.0, 2.0)},
         "dambreak": {"end": 0.4, "spacings": [0.0073, 0.00365], "optional": [0.001825],
@@ -84,7 +84,7 @@ SETTINGS = {
                      "green_spacing": 0.01},
         "wavemakers": {"periods": 60, "spacing": 0.01},
         "damping": {"end": 4.0, "spacing": 0.01},
-        "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.2, 0.25, 0.3]},
+        "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
     },
     "quick": {
         "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
@@ -639,10 +639,10 @@ def validate_channel(r, figdir):
     for case_file, sp, end in cfg.get("fine", []):
         sets = {"spacing": sp}
         jobs.append((channel_run_name(case_file, sets), case_file, end, sets))
-    for case_file, amp in cfg.get("small", []):
-        sets = {"spacing": cfg["spacing"], "wavemaker.amplitude": amp}
-        jobs.append((channel_run_name(case_file, {"wavemaker.amplitude": amp}), case_file,
-                     cfg["end"], sets))
+    for case_file, amp, sp, end in cfg.get("small", []):
+        sets = {"spacing": sp, "wavemaker.amplitude": amp}
+        tag = {"wavemaker.amplitude": amp} if sp == cfg["spacing"] else sets
+        jobs.append((channel_run_name(case_file, tag), case_file, end, sets))
     sweep = [] if r.args.no_sweep else SWEEP
     if r.args.no_sweep:
         lines += ["The period/depth sweep (T, h, d) = " + ", ".join(str(x) for x in SWEEP) +

@@ -128,7 +128,8 @@ struct InterfaceSpec {
   double relaxation_length = 0.3;  ///< [m]
   /// "conserved": the relaxation's net volume flux along the row is taken out again evenly
   /// along the whole row, so it moves no water into or out of the particle region; "free":
-  /// not (the row's mean height then drifts; see coupling/interface.hpp).
+  /// not (the row's mean height may then drift; docs/case-format.md has the measurements: in
+  /// the plunger channel `conserved` made the row at the wave-maker wall unstable).
   std::string relaxation_volume = "free";
   /// Damp the interface potential's waves shorter than ~10 nodes each step (see interface.hpp).
   bool short_wave_damping = true;
