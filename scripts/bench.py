@@ -78,7 +78,7 @@ SETTINGS = {
         "micro_filter": "fluid:10000/|elements:500/", "micro_min_time": 0.05,
         "dambreak_end": 0.02,
         "sweep_sizes": [10000, 40000], "sweep_warm": 4, "sweep_steps": 8,
-        "channel_spacing": 0.02, "channel_end": 1.0, "channel_threads": 2,
+        "channel_spacing": 0.025, "channel_end": 1.0, "channel_threads": 2,
         "profile_end": 0.01,
     },
 }

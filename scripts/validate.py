@@ -87,15 +87,16 @@ SETTINGS = {
         "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
     },
     "quick": {
-        "channel": {"end": 7.0, "spacing": 0.02, "sweep_end": 7.0, "pure_mps": False},
+        # quick spacings are whole fractions of every interface depth (0.1, 0.15, 0.2, 0.25 m)
+        "channel": {"end": 7.0, "spacing": 0.025, "sweep_end": 7.0, "pure_mps": False},
         "sloshing": {"end": 2.5, "spacings": [0.01]},
         "hydrostatic": {"set": {"spacing": 0.02}, "end": 1.0, "avg": (0.5, 1.0)},
         "dambreak": {"end": 0.26, "spacings": [0.0073], "optional": [], "primary": 0.0073},
         "floating": {"spacing": 0.01, "eq_end": 2.0, "decay_end": 4.0, "green_end": 4.0,
-                     "green_spacing": 0.02},
+                     "green_spacing": 0.025},
         "wavemakers": {"periods": 12, "spacing": 0.02},
-        "damping": {"end": 2.5, "spacing": 0.02},
-        "interface_depth": {"end": 7.0, "spacing": 0.02, "depths": [0.15, 0.25]},
+        "damping": {"end": 2.5, "spacing": 0.025},
+        "interface_depth": {"end": 7.0, "spacing": 0.025, "depths": [0.15, 0.25]},
     },
 }
 

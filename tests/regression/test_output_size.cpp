@@ -73,7 +73,7 @@ TEST(OutputSize, PredictionMatchesADamBreakRun) {
 TEST(OutputSize, PredictionMatchesAHybridRunWithFewFields) {
   // The sloshing tank: hybrid (interface.csv every frame), gauges, two fields per frame.
   const Case c = load_case(HYWAVE_SOURCE_DIR "/examples/sloshing.yaml",
-                           {"spacing=0.02", "time.end=0.2", "output.fields=[pressure, kind]"});
+                           {"spacing=0.02", "interface.depth=0.16", "time.end=0.2", "output.fields=[pressure, kind]"});
   check_prediction(c, "sloshing", 0.10);
 }
 

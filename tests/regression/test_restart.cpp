@@ -43,7 +43,7 @@ const char* kChannelCase =
     "pressure: {amg_min_rows: 200, amg_reuse: 8}\n"
     "geometry: {channel: {length: 2.0, depth: 0.5, wall_height: 0.15}}\n"
     "hybrid: true\n"
-    "interface: {depth: 0.15}\n"
+    "interface: {depth: 0.16}\n"
     "wavemaker: {type: plunger, period: 0.8, amplitude: 0.02, ramp_periods: 1, draft: 0.08,\n"
     "            width: 0.3, top: 0.1}\n"
     "absorber: {length: 0.5}\n"

@@ -266,6 +266,21 @@ TEST(CaseLoaderErrors, PeriodicMeanFlowFilterNeedsAWaveMaker) {
   EXPECT_NO_THROW(load(channel + "wavemaker: {period: 1.0, amplitude: 0.02}\n"));
 }
 
+// A hybrid interface between lattice rows would leave the interface group without its row (only
+// dummies), so the run would be an MPS tank on a fixed floor: refused, with the depths that fit.
+TEST(CaseLoaderErrors, InterfaceDepthMustBeAWholeNumberOfSpacings) {
+  const std::string channel =
+      "spacing: 0.02\n"
+      "time: {end: 1.0}\n"
+      "geometry: {channel: {length: 2.0, depth: 0.5}}\n"
+      "hybrid: true\n"
+      "interface: {depth: 0.15}\n";
+  expect_error(channel, {"case.yaml", 4, "hybrid", "whole number of spacings (0.02 m)"});
+  expect_error(channel, {"case.yaml", 4, "hybrid", "use 0.14 or 0.16 m"});
+  EXPECT_NO_THROW(load(channel, {"interface.depth=0.16"}));
+  EXPECT_NO_THROW(load(channel, {"spacing=0.01"}));
+}
+
 TEST(CaseLoaderErrors, ProbeNames) {
   expect_error(edited("name: h1,", "name: p_wall,"),
                {"case.yaml", 22, "probes[1].name", "duplicate probe name 'p_wall'"});

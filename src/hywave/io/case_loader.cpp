@@ -612,6 +612,19 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
                 fmt::format("interface.depth ({} m) must lie at least two spacings "
                             "above the bottom (geometry.channel.depth = {} m)",
                             format_number(c.interface.depth), format_number(c.channel.depth)));
+    // The particles stand at (j + 1/2) l0: the interface row is the lattice row just below
+    // z = -d only when d is a whole number of spacings. Otherwise the lattice has no row there,
+    // the interface group holds dummies only and the run would silently be an MPS tank of
+    // depth d on a fixed floor.
+    const double layers = c.interface.depth / c.spacing;
+    if (std::abs(layers - std::round(layers)) > 1e-6 * std::max(1.0, layers))
+      root.fail("hybrid",
+                fmt::format("interface.depth ({} m) must be a whole number of spacings ({} m), "
+                            "so that the interface row stands on the particle lattice; it is "
+                            "{:.4g} spacings (use {} or {} m)",
+                            format_number(c.interface.depth), format_number(c.spacing), layers,
+                            format_number(std::floor(layers) * c.spacing),
+                            format_number(std::ceil(layers) * c.spacing)));
   }
   if (!root.dry_run() && c.hybrid && c.interface.coupling == "implicit" &&
       c.pressure.solver.starts_with("cg_"))
