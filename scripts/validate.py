@@ -1155,7 +1155,6 @@ def validate_interface_depth(r):
              "kinetic energy, sinh(2k(h - d)) / sinh(2kh) from linear theory, says how much of the "
              "wave the BEM carries. Wall time on 1 thread of this shared machine (indicative; "
              "runs two at a time).", ""]
-    k = waves.dispersion(1.0, 0.5)["k"]
     jobs = []
     for d in cfg["depths"]:
         sets = {"spacing": cfg["spacing"]}
@@ -1172,7 +1171,10 @@ def validate_interface_depth(r):
               "height decay per wavelength | mean H [mm] | status |",
               "|---:|---:|---:|---:|---:|---:|---:|---|"]
     for (d, name, sets), (outdir, summ, cmd) in results:
-        share = math.sinh(2 * k * (0.5 - d)) / math.sinh(2 * k * 0.5)
+        h = float(hywave_io.read_case_value(outdir, "geometry.channel.depth", 0.5))
+        k = waves.dispersion(float(hywave_io.read_case_value(outdir, "wavemaker.period", 1.0)),
+                             h)["k"]
+        share = math.sinh(2 * k * (h - d)) / math.sinh(2 * k * h)
         if summ is None or summ.get("status") != "completed":
             msg = summ.get("message", "no summary") if summ else "no summary"
             lines.append(f"| {d:g} | {share:.3f} | - | - | - | - | - | failed: {msg} |")

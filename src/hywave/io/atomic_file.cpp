@@ -25,13 +25,14 @@ namespace {
   throw IoError(fmt::format("{}: {}: {}", p.string(), what, std::generic_category().message(err)));
 }
 
-// Closes the descriptor and unlinks the temporary file unless released.
-class TempFile {
+// An open descriptor, closed on destruction; a temporary file at `path` is unlinked then too
+// unless released (an empty path: nothing to unlink).
+class OpenFile {
  public:
-  TempFile(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() {
+  OpenFile(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
+  OpenFile(const OpenFile&) = delete;
+  OpenFile& operator=(const OpenFile&) = delete;
+  ~OpenFile() {
     if (fd_ >= 0) ::close(fd_);
     if (!path_.empty()) ::unlink(path_.c_str());
   }
@@ -52,12 +53,12 @@ class TempFile {
 
 std::atomic<unsigned> temp_counter{0};
 
-TempFile create_temp(const std::filesystem::path& p) {
+OpenFile create_temp(const std::filesystem::path& p) {
   const std::string base = p.string() + fmt::format(".tmp.{}.", static_cast<long>(::getpid()));
   for (int attempt = 0; attempt < 100; ++attempt) {
     std::string name = base + std::to_string(temp_counter.fetch_add(1));
     int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0) return TempFile(fd, std::move(name));
+    if (fd >= 0) return OpenFile(fd, std::move(name));
     if (errno != EEXIST) throw_io(p, "cannot create temporary file", errno);
   }
   throw_io(p, "cannot create temporary file", EEXIST);
@@ -105,7 +106,7 @@ void append_csv_field(std::string& out, std::string_view s) {
 }  // namespace
 
 void write_file_atomic(const std::filesystem::path& p, std::string_view data) {
-  TempFile tmp = create_temp(p);
+  OpenFile tmp = create_temp(p);
   write_all(tmp.fd(), data, p);
   if (::fsync(tmp.fd()) != 0) throw_io(p, "fsync failed", errno);
   if (tmp.close() != 0) throw_io(p, "close failed", errno);
@@ -201,15 +202,10 @@ void CsvWriter::flush() {
   } else if (!pending_.empty()) {
     const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (fd < 0) throw_io(path_, "cannot open for appending", errno);
-    try {
-      write_all(fd, pending_, path_);
-    } catch (...) {
-      ::close(fd);
-      throw;
-    }
-    const int rc = ::fdatasync(fd), err = errno;
-    if (::close(fd) != 0 && rc == 0) throw_io(path_, "close failed", errno);
-    if (rc != 0) throw_io(path_, "fdatasync failed", err);
+    OpenFile file(fd, "");
+    write_all(file.fd(), pending_, path_);
+    if (::fdatasync(file.fd()) != 0) throw_io(path_, "fdatasync failed", errno);
+    if (file.close() != 0) throw_io(path_, "close failed", errno);
   }
   pending_.clear();
   if (pending_.capacity() > (std::size_t{1} << 20)) pending_.shrink_to_fit();  // a resumed text

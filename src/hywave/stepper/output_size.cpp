@@ -65,14 +65,14 @@ OutputSizeEstimate predict_output_size(const Case& c, const MpsSimulation& sim,
       const auto row = bodies_csv_row(sim, b, c.spacing);
       e.csv_bytes += e.probe_samples * row_bytes(t, row);
     }
-    e.csv_bytes += 80.0;                                                // header
+    e.csv_bytes += header_bytes(bodies_csv_columns());
     e.other_bytes += 200.0 * static_cast<double>(sim.bodies().size());  // bodies.json
   }
   if (const auto* in = sim.hybrid_interface()) {
     double per_frame = 0.0;
     for (std::size_t k = 0; k < in->node_x().size(); ++k)
       per_frame += row_bytes(t, interface_csv_row(*in, k));
-    e.csv_bytes += 20.0 + e.frames * per_frame;
+    e.csv_bytes += header_bytes(interface_csv_columns()) + e.frames * per_frame;
   }
   // case.yaml and probes.json exactly; summary.json is about a kilobyte.
   e.other_bytes += static_cast<double>(resolved_case_yaml(c).size()) +

@@ -128,6 +128,13 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
                                      previous, c.name));
 }
 
+std::vector<std::string> bodies_csv_columns() {
+  return {"body", "x", "z", "theta", "u", "w", "omega", "fx", "fz", "my", "mooring_fx",
+          "deck_water"};
+}
+
+std::vector<std::string> interface_csv_columns() { return {"x", "phi", "u", "w"}; }
+
 std::array<double, 12> bodies_csv_row(const MpsSimulation& sim, std::size_t b, double spacing) {
   const auto& body = sim.bodies()[b];
   const auto& l = body.loads();
@@ -273,14 +280,11 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   // The interface state (seed paper, Fig. 7): one row per BEM node and output frame.
   std::unique_ptr<io::CsvWriter> interface_csv;
   if (sim.hybrid_interface())
-    interface_csv = std::make_unique<io::CsvWriter>(out / "interface.csv",
-                                                    std::vector<std::string>{"x", "phi", "u", "w"});
+    interface_csv = std::make_unique<io::CsvWriter>(out / "interface.csv", interface_csv_columns());
   // Rigid bodies: one row per body and probe sample (bodies/rigid_body.hpp for the signs).
   std::unique_ptr<io::CsvWriter> bodies_csv;
   if (!sim.bodies().empty())
-    bodies_csv = std::make_unique<io::CsvWriter>(
-        out / "bodies.csv", std::vector<std::string>{"body", "x", "z", "theta", "u", "w", "omega",
-                                                     "fx", "fz", "my", "mooring_fx", "deck_water"});
+    bodies_csv = std::make_unique<io::CsvWriter>(out / "bodies.csv", bodies_csv_columns());
   // Every CSV of the run, in the checkpoint's order.
   std::vector<io::CsvWriter*> csvs{&probe_csv};
   if (interface_csv) csvs.push_back(interface_csv.get());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "hywave/io/case.hpp"
 #include "hywave/stepper/mps_simulation.hpp"
@@ -45,11 +46,13 @@ inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 /// resolved case with time.end, threads and time.checkpoint_interval blanked out.
 std::string checkpoint_case_text(const Case& c);
 
-/// One row of bodies.csv for body b of `sim` (after the time column): body, x, z, theta, u, w,
-/// omega, fx, fz, my, mooring_fx, deck_water. The runner writes it; `hywave check` sizes it.
+/// Columns of bodies.csv (after t) and one row of it for body b of `sim`. The runner writes them;
+/// `hywave check` sizes them.
+std::vector<std::string> bodies_csv_columns();
 std::array<double, 12> bodies_csv_row(const MpsSimulation& sim, std::size_t b, double spacing);
 
-/// One row of interface.csv for node n of the lower region (after the time column): x, phi, u, w.
+/// Columns of interface.csv (after t) and one row of it for node n of the lower region.
+std::vector<std::string> interface_csv_columns();
 std::array<double, 4> interface_csv_row(const coupling::HybridInterface& in, std::size_t n);
 
 struct RunResult {
