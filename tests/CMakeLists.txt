@@ -35,6 +35,9 @@ if(HYWAVE_SYSTEM_PYTHON)
   add_test(NAME Scripts.WavesGodaSuzuki
            COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_waves.py)
   set_tests_properties(Scripts.WavesGodaSuzuki PROPERTIES LABELS unit TIMEOUT 60)
+  add_test(NAME Scripts.InterfaceDiagnostics
+           COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_interface_diagnostics.py)
+  set_tests_properties(Scripts.InterfaceDiagnostics PROPERTIES LABELS unit TIMEOUT 60)
   # hywave_io reads the frames the CLI writes, raw and zlib-compressed alike.
   add_test(NAME Scripts.HywaveIoReadsFrames
            COMMAND ${HYWAVE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/test_hywave_io.py
