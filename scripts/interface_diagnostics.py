@@ -134,6 +134,52 @@ def default_period(outdir):
     return 2.0 * math.pi / math.sqrt(G * k * math.tanh(k * depth))
 
 
+LAYERS = (1, 2, 4)
+
+
+def analyse(outdir, period=None, t0=None, xs=None):
+    """Everything the report prints, as a dict: per station the row's and each layer's
+    amplitude and phase of u and of the dynamic pressure, potential flow's amplitude ratio of u,
+    the mean lag per layer (stations where the row's |u| is over 30 % of its largest), and the
+    energy budget per period."""
+    period = period or default_period(outdir)
+    t0 = t0 if t0 is not None else 2.0 * period
+    length = float(hywave_io.read_case_value(outdir, "geometry.channel.length"))
+    depth = float(hywave_io.read_case_value(outdir, "geometry.channel.depth"))
+    d = float(hywave_io.read_case_value(outdir, "interface.depth"))
+    xs = np.asarray(xs if xs is not None else np.linspace(0.1 * length, 0.9 * length, 10))
+    l0, r = read_run(outdir, xs, LAYERS, t0)
+    t = r["t"]
+    if len(t) < 10 or t[-1] - t[0] < period:
+        raise SystemExit(f"{outdir}: fewer than one period of frames after t = {t0} s")
+    om = 2.0 * math.pi / period
+    k = waves.dispersion(period, depth)["k"]
+    below = depth - d - 0.5 * l0  # the row stands near z = -d - l0/2
+    stations = []
+    for j, x in enumerate(xs):
+        st = {"x": float(x)}
+        st["row_u"] = harmonic(t, r["row_u"][:, j], om)[:2]
+        st["row_p"] = harmonic(t, r["row_p"][:, j], om)[:2]
+        for n in LAYERS:
+            st[f"u{n}"] = harmonic(t, r[f"u{n}"][:, j], om)[:2]
+            st[f"p{n}"] = harmonic(t, r[f"p{n}"][:, j], om)[:2]
+            st[f"theory{n}"] = math.cosh(k * (below + n * l0)) / math.cosh(k * below)
+        stations.append(st)
+    largest = max(st["row_u"][0] for st in stations)
+    strong = [st for st in stations if st["row_u"][0] > 0.3 * largest]
+    mean_lag = {n: float(np.mean([wrap(st[f"u{n}"][1] - st["row_u"][1]) for st in strong]))
+                for n in LAYERS}
+    mean_ratio = {n: float(np.mean([st[f"u{n}"][0] / st["row_u"][0] for st in strong]))
+                  for n in LAYERS}
+    e_lower = lower_region_energy(outdir, t)
+    budget = energy_budget(t, r["power"], e_lower, period)
+    return {"period": period, "k": k, "l0": l0, "t": (float(t[0]), float(t[-1])),
+            "stations": stations, "mean_lag": mean_lag, "mean_ratio": mean_ratio,
+            "theory_ratio": {n: stations[0][f"theory{n}"] for n in LAYERS},
+            "budget": budget, "e_lower_max": float(np.nanmax(e_lower)),
+            "mean_loss": float(np.mean([b[2] for b in budget])) if budget else float("nan")}
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("outdir")
@@ -143,74 +189,47 @@ def main(argv):
     ap.add_argument("--x", nargs=3, type=float, metavar=("X0", "X1", "DX"),
                     help="stations along the tank [m] (default: 10 over the middle 80 %%)")
     a = ap.parse_args(argv[1:])
-    period = a.period or default_period(a.outdir)
-    t0 = a.t0 if a.t0 is not None else 2.0 * period
-    length = float(hywave_io.read_case_value(a.outdir, "geometry.channel.length"))
-    depth = float(hywave_io.read_case_value(a.outdir, "geometry.channel.depth"))
-    d = float(hywave_io.read_case_value(a.outdir, "interface.depth"))
-    xs = (np.arange(a.x[0], a.x[1] + 1e-9, a.x[2]) if a.x
-          else np.linspace(0.1 * length, 0.9 * length, 10))
-    layers = (1, 2, 4)
-    l0, r = read_run(a.outdir, xs, layers, t0)
-    t = r["t"]
-    if len(t) < 10 or t[-1] - t[0] < period:
-        raise SystemExit(f"{a.outdir}: fewer than one period of frames after t = {t0} s")
-    om = 2.0 * math.pi / period
-    k = waves.dispersion(period, depth)["k"]
-    print(f"# {a.outdir}: period {period:.4f} s, k {k:.3f} 1/m, l0 {l0} m, frames from "
-          f"t = {t[0]:.2f} to {t[-1]:.2f} s")
+    xs = np.arange(a.x[0], a.x[1] + 1e-9, a.x[2]) if a.x else None
+    res = analyse(a.outdir, a.period, a.t0, xs)
+    print(f"# {a.outdir}: period {res['period']:.4f} s, k {res['k']:.3f} 1/m, l0 {res['l0']} m, "
+          f"frames from t = {res['t'][0]:.2f} to {res['t'][1]:.2f} s")
     print()
     print("Horizontal velocity: amplitude [mm/s] and phase lag behind the row's [rad]; "
           "ratio = amplitude over the row's, against potential flow's cosh ratio")
     print()
-    print("| x [m] | row |u| | " + " | ".join(f"layer {n}: |u|, lag, ratio (theory)" for n in layers)
+    print("| x [m] | row |u| | " + " | ".join(f"layer {n}: |u|, lag, ratio (theory)" for n in LAYERS)
           + " |")
-    print("|---:|---:|" + "---:|" * len(layers))
-    lags = {n: [] for n in layers}
-    for j, x in enumerate(xs):
-        au, pu, _ = harmonic(t, r["row_u"][:, j], om)
-        cells = []
-        for n in layers:
-            a1, p1, _ = harmonic(t, r[f"u{n}"][:, j], om)
-            # potential flow: the row near z = -d - l0/2, layer n at n l0 above it
-            below = depth - d - 0.5 * l0
-            theory = math.cosh(k * (below + n * l0)) / math.cosh(k * below)
-            lag = wrap(p1 - pu)  # A cos(omega t - phase): a larger phase comes later
-            if au > 0.3 * np.nanmax([harmonic(t, r["row_u"][:, i], om)[0] for i in range(len(xs))]):
-                lags[n].append(lag)
-            cells.append(f"{1000 * a1:.1f}, {lag:+.3f}, {a1 / au:.3f} ({theory:.3f})")
-        print(f"| {x:.3f} | {1000 * au:.1f} | " + " | ".join(cells) + " |")
+    print("|---:|---:|" + "---:|" * len(LAYERS))
+    for st in res["stations"]:
+        au, pu = st["row_u"]
+        cells = [f"{1000 * st[f'u{n}'][0]:.1f}, {wrap(st[f'u{n}'][1] - pu):+.3f}, "
+                 f"{st[f'u{n}'][0] / au:.3f} ({st[f'theory{n}']:.3f})" for n in LAYERS]
+        print(f"| {st['x']:.3f} | {1000 * au:.1f} | " + " | ".join(cells) + " |")
     print()
-    for n in layers:
-        if lags[n]:
-            print(f"- layer {n}: mean phase lag behind the row {np.mean(lags[n]):+.3f} rad "
-                  f"(stations where the row's |u| is over 30 % of its largest)")
+    for n in LAYERS:
+        print(f"- layer {n}: mean phase lag behind the row {res['mean_lag'][n]:+.3f} rad, mean "
+              f"amplitude ratio {res['mean_ratio'][n]:.3f} (potential flow {res['theory_ratio'][n]:.3f}) "
+              "(stations where the row's |u| is over 30 % of its largest)")
     print()
     print("Dynamic pressure P + rho g z: amplitude [Pa] and phase lag behind the row's [rad]")
     print()
-    print("| x [m] | row | " + " | ".join(f"layer {n}" for n in layers) + " |")
-    print("|---:|---:|" + "---:|" * len(layers))
-    for j, x in enumerate(xs):
-        ap_, pp, _ = harmonic(t, r["row_p"][:, j], om)
-        cells = []
-        for n in layers:
-            a1, p1, _ = harmonic(t, r[f"p{n}"][:, j], om)
-            cells.append(f"{a1:.1f}, {wrap(p1 - pp):+.3f}")
-        print(f"| {x:.3f} | {ap_:.1f} | " + " | ".join(cells) + " |")
+    print("| x [m] | row | " + " | ".join(f"layer {n}" for n in LAYERS) + " |")
+    print("|---:|---:|" + "---:|" * len(LAYERS))
+    for st in res["stations"]:
+        ap_, pp = st["row_p"]
+        cells = [f"{st[f'p{n}'][0]:.1f}, {wrap(st[f'p{n}'][1] - pp):+.3f}" for n in LAYERS]
+        print(f"| {st['x']:.3f} | {ap_:.1f} | " + " | ".join(cells) + " |")
     print()
-    e_lower = lower_region_energy(a.outdir, t)
-    budget = energy_budget(t, r["power"], e_lower, period)
     print("Energy exchanged through the interface, per period [W/m]")
     print()
     print("| period from t [s] | power sent by the MPS pressure | lower region's energy rate | "
           "lost in the exchange |")
     print("|---:|---:|---:|---:|")
-    for i, (p, de, loss) in enumerate(budget):
-        print(f"| {t[0] + i * period:.2f} | {p:+.4f} | {de:+.4f} | {loss:+.4f} |")
-    if budget:
-        print()
-        print(f"- mean loss in the exchange: {np.mean([b[2] for b in budget]):+.4f} W/m; "
-              f"lower region's largest energy {np.nanmax(e_lower):.4f} J/m")
+    for i, (p, de, loss) in enumerate(res["budget"]):
+        print(f"| {res['t'][0] + i * res['period']:.2f} | {p:+.4f} | {de:+.4f} | {loss:+.4f} |")
+    print()
+    print(f"- mean loss in the exchange: {res['mean_loss']:+.4f} W/m; lower region's largest "
+          f"energy {res['e_lower_max']:.4f} J/m")
     return 0
 
 

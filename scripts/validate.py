@@ -38,6 +38,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import hywave_io  # noqa: E402
+import interface_diagnostics  # noqa: E402
 from report_format import fmt_s, pf  # noqa: E402
 import render  # noqa: E402
 import waves  # noqa: E402
@@ -45,7 +46,7 @@ import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
-         "damping", "interface_depth"]
+         "damping", "interface_depth", "interface"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -75,7 +76,9 @@ SETTINGS = {
                     "fine": [("examples/channel_T0.7_h0.5.yaml", 0.005, 8.0)],
                     # the steep T = 0.7 s wave again at 2/5 of the plunger's stroke, where the
                     # amplitude dispersion is small, to show the model's linear dispersion
-                    "small": [("examples/channel_T0.7_h0.5.yaml", 0.01, 0.01, 10.0)]},
+                    # (and at the fine spacing: how much of the error is discretisation)
+                    "small": [("examples/channel_T0.7_h0.5.yaml", 0.01, 0.01, 10.0),
+                              ("examples/channel_T0.7_h0.5.yaml", 0.01, 0.005, 8.0)]},
         "sloshing": {"end": 4.0, "spacings": [0.01, 0.005]},
         "hydrostatic": {"set": {}, "end": 2.0, "avg": (1.0, 2.0)},
         "dambreak": {"end": 0.4, "spacings": [0.0073, 0.00365], "optional": [0.001825],
@@ -85,6 +88,7 @@ SETTINGS = {
         "wavemakers": {"periods": 60, "spacing": 0.01},
         "damping": {"end": 4.0, "spacing": 0.01},
         "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
+        "interface": {"sloshing_end": 4.0, "spacing": 0.01, "output_interval": 0.01},
     },
     "quick": {
         # quick spacings are whole fractions of every interface depth (0.1, 0.15, 0.2, 0.25 m)
@@ -97,6 +101,7 @@ SETTINGS = {
         "wavemakers": {"periods": 12, "spacing": 0.02},
         "damping": {"end": 2.5, "spacing": 0.025},
         "interface_depth": {"end": 7.0, "spacing": 0.025, "depths": [0.15, 0.25]},
+        "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
     },
 }
 
@@ -1196,6 +1201,63 @@ def validate_interface_depth(r):
     return lines
 
 
+def validate_interface(r):
+    """How consistent the two regions are across the interface (scripts/interface_diagnostics.py):
+    the fluid's horizontal velocity just above the row against the row's, and the energy the
+    exchange itself loses, on the sloshing tank (frames at a fine interval) and on the channel
+    section's T = 1.0 s, h = 0.5 m run (reused when current)."""
+    diag = interface_diagnostics
+    cfg = SETTINGS[r.mode]["interface"]
+    ch = SETTINGS[r.mode]["channel"]
+    channel_case = "examples/channel_T1.0_h0.5.yaml"
+    jobs = [("sloshing", f"interface_sloshing_spacing{cfg['spacing']:g}", "examples/sloshing.yaml",
+             cfg["sloshing_end"], {"spacing": cfg["spacing"],
+                                   "time.output_interval": cfg["output_interval"]}),
+            ("channel T1.0 h0.5", channel_run_name(channel_case, {}), channel_case, ch["end"],
+             {"spacing": ch["spacing"]})]
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(j[1], j[2], j[3], j[4])), jobs))
+    lines = ["## Across the interface: the fluid above the row against the lower region", "",
+             "In potential flow the velocity is continuous across z = -d: the fluid just above the "
+             "interface row should oscillate in phase with the row's horizontal velocity u (the "
+             "lower region's dphi/dx, which the row carries), with an amplitude larger only by "
+             "cosh(k(z + h)) / cosh(k(z_row + h)). `scripts/interface_diagnostics.py` fits a "
+             "sinusoid at the wave's period to u of the row and of the fluid layers 1, 2 and 4 "
+             "spacings above it at ten stations along the tank (those where the row's |u| is over "
+             "30 % of its largest are averaged) and, period by period, compares the power the MPS "
+             "pressure sends into the lower region, -sum_row (P + rho g z) w l0, with the rate of "
+             "change of the lower region's energy rho/2 int phi w dx: their difference is energy "
+             "the exchange itself loses. Sloshing: `examples/sloshing.yaml` (mode 2, a = 20 mm, "
+             f"d = 0.15 m), l0 = {cfg['spacing']} m, {cfg['sloshing_end']:g} s, frames every "
+             f"{cfg['output_interval']} s; channel: the channel section's run (frames every 0.1 s, "
+             "analysed from t = 4 s, stations 1.0-2.8 m).", "",
+             "| run | u lag behind the row, layers 1 / 2 / 4 [rad] | u amplitude over the row's, "
+             "layers 1 / 2 / 4 (potential flow) | power sent by the MPS pressure [W/m] | "
+             "lost in the exchange [W/m] | lower region's peak energy [J/m] | status |",
+             "|---|---:|---:|---:|---:|---:|---|"]
+    for (label, name, case_file, end, sets), (outdir, summ, cmd) in results:
+        if summ is None or summ.get("status") != "completed":
+            msg = summ.get("message", "no summary") if summ else "no summary"
+            lines.append(f"| {label} | - | - | - | - | - | failed: {msg} |")
+            continue
+        try:
+            if label == "sloshing":
+                res = diag.analyse(outdir)
+            else:
+                res = diag.analyse(outdir, t0=4.0, xs=np.arange(1.0, 2.8 + 1e-9, 0.2))
+        except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
+            lines.append(f"| {label} | - | - | - | - | - | analysis: {e} |")
+            continue
+        lags = " / ".join(f"{res['mean_lag'][n]:+.3f}" for n in diag.LAYERS)
+        ratios = " / ".join(f"{res['mean_ratio'][n]:.3f} ({res['theory_ratio'][n]:.3f})"
+                            for n in diag.LAYERS)
+        sent = float(np.mean([b[0] for b in res["budget"]]))
+        lines.append(f"| {label} | {lags} | {ratios} | {sent:+.4f} | {res['mean_loss']:+.4f} | "
+                     f"{res['e_lower_max']:.4f} | completed |")
+    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -1325,6 +1387,8 @@ def main(argv=None):
                 body += validate_damping(r, figdir)
             elif name == "interface_depth":
                 body += validate_interface_depth(r)
+            elif name == "interface":
+                body += validate_interface(r)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]
