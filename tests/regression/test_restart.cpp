@@ -23,6 +23,7 @@
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/io/checkpoint.hpp"
+#include "hywave/io/checksum.hpp"
 #include "hywave/stepper/runner.hpp"
 #include "support/test_support.hpp"
 
@@ -446,6 +447,21 @@ TEST(RestartRefusal, EveryRestartThatCannotContinueIsRefusedAndWritesNothing) {
   version[8] = 99;
   refused_with(version, "checkpoint of format version 99, this hywave reads version");
   refused_with("", "not a hywave checkpoint");
+  {  // a whole checkpoint written by another hywave version (same length, hash recomputed)
+    const std::string v = HYWAVE_VERSION;
+    std::string len(8, '\0');
+    for (int b = 0; b < 8; ++b) len[b] = static_cast<char>((v.size() >> (8 * b)) & 0xff);
+    const std::size_t at = good.find(len + v, io::kCheckpointHeaderSize);
+    ASSERT_NE(at, std::string::npos);
+    std::string other = good;
+    other[at + 8 + v.size() - 1] = other[at + 8 + v.size() - 1] == '9' ? '8' : '9';
+    const std::string older = other.substr(at + 8, v.size());
+    const std::uint64_t h = io::fnv1a64(std::string_view(other).substr(io::kCheckpointHeaderSize));
+    for (int b = 0; b < 8; ++b) other[20 + b] = static_cast<char>((h >> (8 * b)) & 0xff);
+    refused_with(other, fmt::format("the checkpoint was written by hywave {}, this is hywave {}: "
+                                    "a continued run would not be the same",
+                                    older, v));
+  }
   std::ofstream(ck, std::ios::binary) << good;
   // An output changed after the checkpoint.
   const std::string probes = read(out / "probes.csv");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hywave/io/atomic_file.hpp"
@@ -78,11 +79,13 @@ OutputSizeEstimate predict_output_size(const Case& c, const MpsSimulation& sim,
   e.other_bytes += static_cast<double>(resolved_case_yaml(c).size()) +
                    static_cast<double>(probe_set.definitions_json().size()) + 1200.0;
   // checkpoint.bin (the runner's write_checkpoint): the simulation's state exactly as it is
-  // serialized now, the case text, the run counters, and per frame and CSV file one entry.
+  // serialized now, the case text, the version, the run counters, and per frame and CSV file
+  // one entry.
   io::CheckpointWriter w;
   sim.save_state(w);
   e.checkpoint_bytes = static_cast<double>(io::kCheckpointHeaderSize + w.data().size()) +
-                       static_cast<double>(checkpoint_case_text(c).size()) + 128.0 +
+                       static_cast<double>(checkpoint_case_text(c).size()) +
+                       static_cast<double>(std::string_view(HYWAVE_VERSION).size()) + 128.0 +
                        e.frames * (16.0 + 8.0 + 36.0) + 4.0 * 64.0;
   return e;
 }

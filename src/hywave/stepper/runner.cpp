@@ -194,6 +194,7 @@ struct RunCounters {
 /// The first part of a checkpoint: enough to refuse a restart before anything is built.
 struct CheckpointHead {
   std::string case_text;
+  std::string version;  ///< HYWAVE_VERSION of the hywave that wrote it
   double time = 0.0;  ///< [s]
   long steps = 0;
 };
@@ -202,6 +203,7 @@ CheckpointHead read_head(io::CheckpointReader& r) {
   r.expect_section("run");
   CheckpointHead h;
   h.case_text = r.string();
+  h.version = r.string();
   h.time = r.f64();
   h.steps = r.i64();
   return h;
@@ -257,6 +259,14 @@ RunResult run_case(const Case& c, const RunOptions& options) {
                        "no checkpoint to restart from; run without --restart to start afresh");
     checkpoint = io::read_checkpoint_file(checkpoint_file);
     const CheckpointHead head = read_head(*checkpoint);
+    // Another version may step differently: the continued run would then match neither an
+    // uninterrupted run of the old version nor of this one.
+    if (head.version != HYWAVE_VERSION)
+      throw InputError(checkpoint_file.string(), 0, "",
+                       fmt::format("the checkpoint was written by hywave {}, this is hywave {}: "
+                                   "a continued run would not be the same as an uninterrupted "
+                                   "one; restart with hywave {} or run afresh without --restart",
+                                   head.version, HYWAVE_VERSION, head.version));
     const std::string diff = case_difference(head.case_text, checkpoint_case_text(c));
     if (!diff.empty())
       throw InputError(checkpoint_file.string(), 0, "",
@@ -393,6 +403,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     io::CheckpointWriter w;
     w.begin_section("run");
     w.string(checkpoint_case_text(c));
+    w.string(HYWAVE_VERSION);
     w.f64(sim.time());
     w.i64(sim.steps());
     w.begin_section("counters");
