@@ -10,12 +10,10 @@
 #include <vector>
 #include <omp.h>
 
-#include "hywave/geometry/lattice.hpp"
 #include "hywave/geometry/polygon.hpp"
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/stepper/runner.hpp"
-#include "hywave/wavemakers/wave_checks.hpp"
 
 namespace {
 
@@ -94,10 +92,6 @@ void print_body_statics(const hywave::Case& c, const hywave::BodySpec& b) {
   using hywave::geometry::clip_below;
   fmt::print("# body '{}': mass {:.6g} kg/m, inertia {:.6g} kg m^2/m about G = ({:.6g}, {:.6g}) m\n",
              b.name, b.mass, b.inertia, b.center_of_gravity.x, b.center_of_gravity.z);
-  for (const std::string& edge : hywave::geometry::hull_edges_on_lattice(b, c.spacing))
-    fmt::print("# warning: body '{}': its edge at {} runs along a row of lattice points (an odd "
-               "multiple of l0/2 = {} m); the fluid sees it l0/2 further out; move it by l0/2\n",
-               b.name, edge, 0.5 * c.spacing);
   if (!c.channel.enabled) return;
   auto displaced = [&](double dz) {  // water mass displaced with the rest hull moved up by dz
     std::vector<hywave::Vec2> h = b.hull;
@@ -204,8 +198,7 @@ int main(int argc, char** argv) {
                  human_bytes(o.vtu_bytes), human_bytes(o.csv_bytes),
                  human_bytes(o.checkpoint_bytes), human_bytes(o.total_bytes()));
       for (const hywave::BodySpec& b : c.bodies) print_body_statics(c, b);
-      for (const std::string& w : hywave::wavemakers::wave_warnings(c))
-        fmt::print("# warning: {}\n", w);
+      for (const std::string& w : hywave::case_warnings(c)) fmt::print("# warning: {}\n", w);
       return 0;
     }
 
@@ -220,8 +213,10 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     opt.stop_requested = [] { return g_stop_signal != 0; };
+    for (const std::string& w : hywave::case_warnings(c)) std::cerr << "hywave: warning: " << w << "\n";
     const auto result = hywave::run_case(c, opt);
     progress.finish();
+    for (const std::string& w : result.warnings) std::cerr << "hywave: warning: " << w << "\n";
     if (result.interrupted) {
       std::cerr << "hywave: " << result.message << "; resume with: " << resume_command(argc, argv)
                 << "\n";

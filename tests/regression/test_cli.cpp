@@ -147,6 +147,33 @@ TEST(Cli, UnstableRunFailsWithExitThreeAndASummary) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, ParticlesLostBelowTheLimitAreReportedWithWhereAndWhen) {
+  // The block falls out of its domain: its bottom row (10 particles) leaves at t = 0.09 s.
+  const fs::path dir = temp_dir("lost");
+  const std::string file = write_case(dir, "falling.yaml",
+                                      "spacing: 0.02\n"
+                                      "time: {end: 0.1}\n"
+                                      "limits: {max_lost_fraction: 0.5}\n"
+                                      "geometry:\n"
+                                      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n");
+  const fs::path out = dir / "out";
+  const auto r = run("run " + file + " -o " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string what =
+      "10 fluid particle(s) left the domain (limit limits.max_lost_fraction = 0.5); the first: "
+      "at t = 0.09 s particle 0 is at (x, z) = (0.01, ";
+  EXPECT_NE(r.output.find("hywave: warning: " + what), std::string::npos) << r.output;
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"lost_particles\": 10,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"warnings\": [\n    \"" + what), std::string::npos) << summary;
+  // A run that loses none has no warnings.
+  const auto calm = run("run " + file + " -o " + (dir / "calm").string() + " --set time.end=0.02");
+  EXPECT_EQ(calm.code, 0) << calm.output;
+  EXPECT_EQ(calm.output.find("warning"), std::string::npos) << calm.output;
+  EXPECT_NE(read(dir / "calm" / "summary.json").find("\"warnings\": [],"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, RefusesAnotherCasesOutputFolderUnlessForced) {
   const fs::path dir = temp_dir("force");
   const std::string a = write_case(dir, "a.yaml", kSmallCase);

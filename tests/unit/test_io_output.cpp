@@ -556,6 +556,24 @@ TEST(JsonTest, NestedObjectsPrettyAndCompact) {
   EXPECT_EQ(hywave::io::JsonObject().str(), "{}");
 }
 
+TEST(JsonTest, ArraysOfStrings) {
+  hywave::io::JsonObject inner;
+  inner.add("none", std::vector<std::string>{});
+  hywave::io::JsonObject o;
+  o.add("warnings", std::vector<std::string>{"a \"b\"", "c"}).add("inner", inner);
+  EXPECT_EQ(o.str(0), R"({"warnings":["a \"b\"","c"],"inner":{"none":[]}})");
+  EXPECT_EQ(o.str(),
+            "{\n"
+            "  \"warnings\": [\n"
+            "    \"a \\\"b\\\"\",\n"
+            "    \"c\"\n"
+            "  ],\n"
+            "  \"inner\": {\n"
+            "    \"none\": []\n"
+            "  }\n"
+            "}");
+}
+
 TEST(JsonTest, NumbersRoundTripAndNonFiniteIsNull) {
   hywave::io::JsonObject o;
   const double third = 1.0 / 3.0;

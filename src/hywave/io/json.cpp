@@ -109,6 +109,13 @@ JsonObject& JsonObject::add(std::string_view key, bool value) {
   return *this;
 }
 
+JsonObject& JsonObject::add(std::string_view key, const std::vector<std::string>& values) {
+  Member& m = append(key);
+  m.type = Type::Strings;
+  m.strings = values;
+  return *this;
+}
+
 JsonObject& JsonObject::add(std::string_view key, JsonObject value) {
   Member& m = append(key);
   m.type = Type::Object;
@@ -155,6 +162,22 @@ void JsonObject::write(std::string& out, int indent, int depth) const {
         break;
       case Type::Object:
         m.object.front().write(out, indent, depth + 1);
+        break;
+      case Type::Strings:  // one element per line when pretty
+        out += '[';
+        for (std::size_t k = 0; k < m.strings.size(); ++k) {
+          if (k) out += ',';
+          if (pretty) {
+            out += '\n';
+            out.append(static_cast<std::size_t>(indent * (depth + 2)), ' ');
+          }
+          append_quoted(out, m.strings[k]);
+        }
+        if (pretty && !m.strings.empty()) {
+          out += '\n';
+          out.append(static_cast<std::size_t>(indent * (depth + 1)), ' ');
+        }
+        out += ']';
         break;
     }
   }

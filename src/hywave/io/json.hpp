@@ -31,6 +31,8 @@ class JsonObject {
   }
   JsonObject& add(std::string_view key, bool value);
   JsonObject& add(std::string_view key, JsonObject value);
+  /// An array of strings.
+  JsonObject& add(std::string_view key, const std::vector<std::string>& values);
   /// Any other integer type (int, std::size_t, ...); unsigned values above INT64_MAX are exact.
   template <OtherInteger T>
   JsonObject& add(std::string_view key, T value) {
@@ -50,7 +52,7 @@ class JsonObject {
   std::string str(int indent = 2) const;
 
  private:
-  enum class Type : std::uint8_t { Null, Number, Integer, Unsigned, String, Bool, Object };
+  enum class Type : std::uint8_t { Null, Number, Integer, Unsigned, String, Bool, Object, Strings };
   struct Member {
     std::string key;
     Type type = Type::Null;
@@ -60,6 +62,7 @@ class JsonObject {
     bool boolean = false;
     std::string text;
     std::vector<JsonObject> object;  ///< exactly one element when type == Object
+    std::vector<std::string> strings;  ///< type == Strings
   };
 
   JsonObject& add_unsigned(std::string_view key, std::uint64_t value);

@@ -289,6 +289,7 @@ void MpsSimulation::save_state(io::CheckpointWriter& w) const {
   w.f64(last_dt_);  // the 5% growth limit of next_dt
   w.boolean(rebuild_);
   w.u64(lost_total_);
+  w.string(first_loss_);
   w.bytes(&times_, sizeof times_);
   // The neighbour list is a function of the positions it was built from (neighbor_list.hpp), so
   // those positions restore it exactly; so do the skin test and the next reordering.
@@ -309,6 +310,7 @@ void MpsSimulation::load_state(io::CheckpointReader& r) {
   last_dt_ = r.f64();
   rebuild_ = r.boolean();
   lost_total_ = r.u64();
+  first_loss_ = r.string();
   r.bytes(&times_, sizeof times_);
   built_at_ = r.vec2s();
   particles_.load_state(r);
@@ -365,16 +367,18 @@ std::size_t MpsSimulation::remove_lost_particles() {
   }
   if (lost == 0) return 0;
   lost_total_ += lost;
+  const Vec2 r = s.position[first];
+  const std::string where = fmt::format(
+      "at t = {:.6g} s particle {} is at (x, z) = ({:.4g}, {:.4g}) m, outside the domain "
+      "x in [{:.4g}, {:.4g}], z in [{:.4g}, {:.4g}] m or not finite",
+      time_, s.id[first], r.x, r.z, domain_.x_min, domain_.x_max, domain_.z_min, domain_.z_max);
+  if (first_loss_.empty()) first_loss_ = where;
   const double limit = case_.limits.max_lost_fraction * double(n_fluid_initial_);
-  if (double(lost_total_) > limit) {
-    const Vec2 r = s.position[first];
-    throw SimulationError(fmt::format(
-        "{} of {} fluid particles lost (limit {:.0f}, limits.max_lost_fraction = {}); at "
-        "t = {:.6g} s particle {} is at (x, z) = ({:.4g}, {:.4g}) m, outside the domain "
-        "x in [{:.4g}, {:.4g}], z in [{:.4g}, {:.4g}] m or not finite",
-        lost_total_, n_fluid_initial_, limit, case_.limits.max_lost_fraction, time_, s.id[first],
-        r.x, r.z, domain_.x_min, domain_.x_max, domain_.z_min, domain_.z_max));
-  }
+  if (double(lost_total_) > limit)
+    throw SimulationError(fmt::format("{} of {} fluid particles lost (limit {:.0f}, "
+                                      "limits.max_lost_fraction = {}); {}",
+                                      lost_total_, n_fluid_initial_, limit,
+                                      case_.limits.max_lost_fraction, where));
   s.remove_if(lost_flag_);
   rebuild_ = true;
   return lost;

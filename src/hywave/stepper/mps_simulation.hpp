@@ -61,6 +61,8 @@ class MpsSimulation {
   double gravity_at(double t) const;
   long steps() const { return steps_; }
   std::size_t lost_particles() const { return lost_total_; }
+  /// Where and when the first fluid particle was lost, in words ("" while none is).
+  const std::string& first_loss() const { return first_loss_; }
   std::size_t initial_fluid_particles() const { return n_fluid_initial_; }
   /// The MPS/BEM interface of a hybrid run; null for pure MPS.
   const coupling::HybridInterface* hybrid_interface() const { return interface_.get(); }
@@ -110,6 +112,7 @@ class MpsSimulation {
   double skin_ = 0.0;    // [m]
   bool rebuild_ = true;
   std::size_t lost_total_ = 0;
+  std::string first_loss_;
   std::size_t n_fluid_initial_ = 0;
   std::vector<Vec2> built_at_;  // positions when the neighbour list was built
   std::vector<Vec2> scratch_vec_;

@@ -10,12 +10,14 @@
 #include <sstream>
 
 #include "hywave/errors.hpp"
+#include "hywave/geometry/lattice.hpp"
 #include "hywave/io/atomic_file.hpp"
 #include "hywave/io/case_loader.hpp"
 #include "hywave/io/checkpoint.hpp"
 #include "hywave/io/json.hpp"
 #include "hywave/io/vtu_writer.hpp"
 #include "hywave/probes/probes.hpp"
+#include "hywave/wavemakers/wave_checks.hpp"
 
 namespace hywave {
 
@@ -33,6 +35,21 @@ struct RunStats {
   long ppe_unconverged = 0;
   double ppe_worst_residual = 0.0;
 };
+
+/// What went wrong in a run short of a failure: lost particles, pressure solves that missed
+/// their tolerance (summary.json's "warnings" hold these after the case's own).
+std::vector<std::string> run_warnings(const Case& c, const MpsSimulation& sim, const RunStats& st) {
+  std::vector<std::string> w;
+  if (sim.lost_particles() > 0)
+    w.push_back(fmt::format("{} fluid particle(s) left the domain (limit "
+                            "limits.max_lost_fraction = {}); the first: {}",
+                            sim.lost_particles(), c.limits.max_lost_fraction, sim.first_loss()));
+  if (st.ppe_unconverged > 0)
+    w.push_back(fmt::format("the pressure solve missed its tolerance (pressure.tolerance = {}) in "
+                            "{} step(s); worst relative residual {:.2e}",
+                            c.pressure.tolerance, st.ppe_unconverged, st.ppe_worst_residual));
+  return w;
+}
 
 io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunStats& st,
                             const std::string& status, const std::string& message) {
@@ -96,12 +113,29 @@ io::JsonObject summary_json(const Case& c, const MpsSimulation& sim, const RunSt
       .add("ppe_unconverged_steps", static_cast<std::int64_t>(st.ppe_unconverged))
       .add("ppe_worst_residual", st.ppe_worst_residual)
       .add("lost_particles", sim.lost_particles())
+      .add("warnings", [&] {
+        std::vector<std::string> w = case_warnings(c);
+        for (std::string& s : run_warnings(c, sim, st)) w.push_back(std::move(s));
+        return w;
+      }())
       .add("reference", std::move(ref));
   if (!bodies.empty()) o.add("bodies", std::move(bodies));
   return o;
 }
 
 }  // namespace
+
+std::vector<std::string> case_warnings(const Case& c) {
+  std::vector<std::string> w;
+  for (const BodySpec& b : c.bodies)
+    for (const std::string& edge : geometry::hull_edges_on_lattice(b, c.spacing))
+      w.push_back(fmt::format("body '{}': its edge at {} runs along a row of lattice points (an "
+                              "odd multiple of l0/2 = {} m); the fluid sees it l0/2 further out; "
+                              "move it by l0/2",
+                              b.name, edge, 0.5 * c.spacing));
+  for (std::string& s : wavemakers::wave_warnings(c)) w.push_back(std::move(s));
+  return w;
+}
 
 void check_output_folder(const Case& c, const std::filesystem::path& outdir, bool force) {
   std::error_code ec;
@@ -493,8 +527,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
             "and a checkpoint is written to continue from",
             sim.time(), sim.steps(), out.string());
         write_summary("interrupted", msg);
-        RunResult res{false, msg, out / "summary.json"};
-        res.interrupted = true;
+        RunResult res{false, msg, out / "summary.json", true, run_warnings(c, sim, st)};
         return res;
       }
     }
@@ -506,7 +539,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
     } catch (const IoError&) {
     }
     write_summary("failed", e.what());
-    return {false, e.what(), out / "summary.json"};
+    return {false, e.what(), out / "summary.json", false, run_warnings(c, sim, st)};
   }
   const std::string msg =
       st.ppe_unconverged
@@ -519,7 +552,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   // Last, so that a run killed before it restarts from the previous checkpoint and writes the
   // summary; this one lets --restart with a later --end-time extend the run.
   write_checkpoint();
-  return {true, msg, out / "summary.json"};
+  return {true, msg, out / "summary.json", false, run_warnings(c, sim, st)};
 }
 
 CaseEstimate estimate_case(const Case& c) {

@@ -60,6 +60,8 @@ struct RunResult {
   std::string message;
   std::filesystem::path summary_file;
   bool interrupted = false;  ///< stopped by stop_requested
+  /// What went wrong short of a failure (lost particles, unconverged pressure solves), in words.
+  std::vector<std::string> warnings;
 };
 
 /// Refuses (InputError) an output folder that is not empty and does not hold an earlier run of
@@ -73,6 +75,11 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
 /// collection, JSON but for the wall-clock timings of summary.json) as the uninterrupted run,
 /// at the same thread count: the checkpoint holds all state that outlives a step.
 RunResult run_case(const Case& c, const RunOptions& options);
+
+/// Warnings about a case that do not stop it (hywave check prints them, run_case puts them into
+/// summary.json's "warnings"): body edges on lattice rows, waves steeper than breaking or
+/// resolved by too few particles (wavemakers/wave_checks.hpp).
+std::vector<std::string> case_warnings(const Case& c);
 
 /// Summary of what `hywave check` prints: particle counts, reference values, first time step and
 /// a cost estimate.
