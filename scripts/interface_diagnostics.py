@@ -43,9 +43,8 @@ def harmonic(t, y, omega):
     ok = np.isfinite(y)
     if ok.sum() < 4:
         return float("nan"), float("nan"), float("nan")
-    m = np.c_[np.cos(omega * t[ok]), np.sin(omega * t[ok]), np.ones(ok.sum())]
-    c = np.linalg.lstsq(m, y[ok], rcond=None)[0]
-    return float(math.hypot(c[0], c[1])), float(math.atan2(c[1], c[0])), float(c[2])
+    c, a, b = waves.harmonic_fit(t[ok], y[ok], omega)
+    return float(math.hypot(a, b)), float(math.atan2(b, a)), float(c)
 
 
 def wrap(a):

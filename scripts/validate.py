@@ -1206,7 +1206,7 @@ def validate_interface(r):
     the fluid's horizontal velocity just above the row against the row's, and the energy the
     exchange itself loses, on the sloshing tank (frames at a fine interval) and on the channel
     section's T = 1.0 s, h = 0.5 m run (reused when current)."""
-    diag = interface_diagnostics
+    diag = interface_diagnostics  # short name for the many uses below
     cfg = SETTINGS[r.mode]["interface"]
     ch = SETTINGS[r.mode]["channel"]
     channel_case = "examples/channel_T1.0_h0.5.yaml"

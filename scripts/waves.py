@@ -72,11 +72,16 @@ def stokes3_wavelength(period, depth, height, g=9.81):
     return 2 * math.pi / (0.5 * (lo + hi))
 
 
-def harmonic(t, eta, omega):
-    """Least-squares a0 + A cos(wt) + B sin(wt) fitted to eta(t); returns (A, B)."""
+def harmonic_fit(t, eta, omega):
+    """Least-squares a0 + A cos(wt) + B sin(wt) fitted to eta(t); returns (a0, A, B)."""
     M = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
     coef, *_ = np.linalg.lstsq(M, eta, rcond=None)
-    return coef[1], coef[2]
+    return coef[0], coef[1], coef[2]
+
+
+def harmonic(t, eta, omega):
+    """harmonic_fit's (A, B)."""
+    return harmonic_fit(t, eta, omega)[1:]
 
 
 def goda_suzuki(t, eta1, eta2, period, dx, depth, g=9.81):

@@ -130,13 +130,19 @@ TEST(Cli, RunWritesEveryOutput) {
   fs::remove_all(dir);
 }
 
+namespace {
+// A 0.2 m block of water with no walls (spacing 0.02 m): it falls out of its domain, its bottom
+// row of 10 particles first, at t = 0.09 s. `extra`: more top-level keys.
+std::string falling_block(const std::string& extra) {
+  return "spacing: 0.02\n" + extra +
+         "geometry:\n"
+         "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n";
+}
+}  // namespace
+
 TEST(Cli, UnstableRunFailsWithExitThreeAndASummary) {
   const fs::path dir = temp_dir("unstable");
-  const std::string file = write_case(dir, "falling.yaml",
-                                      "spacing: 0.02\n"
-                                      "time: {end: 2.0}\n"
-                                      "geometry:\n"
-                                      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n");
+  const std::string file = write_case(dir, "falling.yaml", falling_block("time: {end: 2.0}\n"));
   const fs::path out = dir / "out";
   const auto r = run("run " + file + " -o " + out.string());
   EXPECT_EQ(r.code, 3) << r.output;
@@ -148,14 +154,9 @@ TEST(Cli, UnstableRunFailsWithExitThreeAndASummary) {
 }
 
 TEST(Cli, ParticlesLostBelowTheLimitAreReportedWithWhereAndWhen) {
-  // The block falls out of its domain: its bottom row (10 particles) leaves at t = 0.09 s.
   const fs::path dir = temp_dir("lost");
-  const std::string file = write_case(dir, "falling.yaml",
-                                      "spacing: 0.02\n"
-                                      "time: {end: 0.1}\n"
-                                      "limits: {max_lost_fraction: 0.5}\n"
-                                      "geometry:\n"
-                                      "  fluid: [{rectangle: {x: [0.0, 0.2], z: [0.0, 0.2]}}]\n");
+  const std::string file = write_case(
+      dir, "falling.yaml", falling_block("time: {end: 0.1}\nlimits: {max_lost_fraction: 0.5}\n"));
   const fs::path out = dir / "out";
   const auto r = run("run " + file + " -o " + out.string());
   EXPECT_EQ(r.code, 0) << r.output;

@@ -449,15 +449,19 @@ TEST(RestartRefusal, EveryRestartThatCannotContinueIsRefusedAndWritesNothing) {
   refused_with("", "not a hywave checkpoint");
   {  // a whole checkpoint written by another hywave version (same length, hash recomputed)
     const std::string v = HYWAVE_VERSION;
-    std::string len(8, '\0');
-    for (int b = 0; b < 8; ++b) len[b] = static_cast<char>((v.size() >> (8 * b)) & 0xff);
-    const std::size_t at = good.find(len + v, io::kCheckpointHeaderSize);
+    io::CheckpointWriter as_stored;  // the version as the run section stores it
+    as_stored.string(v);
+    const std::string pattern(as_stored.data());
+    const std::size_t at = good.find(pattern, io::kCheckpointHeaderSize);
     ASSERT_NE(at, std::string::npos);
     std::string other = good;
-    other[at + 8 + v.size() - 1] = other[at + 8 + v.size() - 1] == '9' ? '8' : '9';
-    const std::string older = other.substr(at + 8, v.size());
-    const std::uint64_t h = io::fnv1a64(std::string_view(other).substr(io::kCheckpointHeaderSize));
-    for (int b = 0; b < 8; ++b) other[20 + b] = static_cast<char>((h >> (8 * b)) & 0xff);
+    const std::size_t last = at + pattern.size() - 1;
+    other[last] = other[last] == '9' ? '8' : '9';
+    const std::string older = other.substr(at + pattern.size() - v.size(), v.size());
+    // The header's last field is the payload's hash.
+    io::CheckpointWriter hash;
+    hash.u64(io::fnv1a64(std::string_view(other).substr(io::kCheckpointHeaderSize)));
+    other.replace(io::kCheckpointHeaderSize - 8, 8, hash.data());
     refused_with(other, fmt::format("the checkpoint was written by hywave {}, this is hywave {}: "
                                     "a continued run would not be the same",
                                     older, v));
