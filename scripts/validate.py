@@ -46,7 +46,7 @@ import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
-         "damping", "interface_depth", "interface"]
+         "damping", "interface_depth", "interface", "channel_options"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -89,6 +89,11 @@ SETTINGS = {
         "damping": {"end": 4.0, "spacing": 0.01},
         "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 4.0, "spacing": 0.01, "output_interval": 0.01},
+        "channel_options": {"end": 10.0, "spacing": 0.01,
+                            "cases": ["examples/channel_T1.0_h0.5.yaml",
+                                      "examples/channel_T0.7_h0.5.yaml"],
+                            # the second case gets only the first `second_rows` options
+                            "second_rows": 2},
     },
     "quick": {
         # quick spacings are whole fractions of every interface depth (0.1, 0.15, 0.2, 0.25 m)
@@ -102,11 +107,24 @@ SETTINGS = {
         "damping": {"end": 2.5, "spacing": 0.025},
         "interface_depth": {"end": 7.0, "spacing": 0.025, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
+        "channel_options": {"end": 7.0, "spacing": 0.025,
+                            "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": 0},
     },
 }
 
 # Issue 6's study of the options that damp (or pump) a wave, on the sloshing tank: each row is
 # examples/sloshing.yaml with these --set overrides (label, overrides).
+# The options on the hybrid channel (issue 6's table): label, --set overrides.
+CHANNEL_OPTIONS = [
+    ("hybrid, defaults", {}),
+    ("interface.dummy_velocity = potential", {"interface.dummy_velocity": "potential"}),
+    ("mps.shifting = fickian", {"mps.shifting": "fickian"}),
+    ("dummy_velocity = potential, mps.shifting = fickian",
+     {"interface.dummy_velocity": "potential", "mps.shifting": "fickian"}),
+    ("interface.smoothing = running_average (the paper's)", {"interface.smoothing": "running_average"}),
+    ("interface.coupling = explicit (the paper's)", {"interface.coupling": "explicit"}),
+]
+
 DAMPING_OPTIONS = [
     ("hybrid, defaults", {}),
     ("interface.relaxation = everywhere (the default before)", {"interface.relaxation": "everywhere"}),
@@ -1258,6 +1276,56 @@ def validate_interface(r):
     return lines
 
 
+def validate_channel_options(r):
+    """Issue 6's table: each option on the hybrid plunger channel, with the wavelength error, the
+    height loss per wavelength along the gauge array, the particle pressure noise and the cost.
+    Runs are named options_* (their own folders: the channel section's runs are not touched)."""
+    cfg = SETTINGS[r.mode]["channel_options"]
+    lines = ["## Wave damping along the channel: the options", "",
+             f"The hybrid plunger channels (Table 1), l0 = {cfg['spacing']} m, {cfg['end']:g} s, once "
+             "per option (each row is the case with the `--set` overrides named). Wavelength error "
+             "(against linear theory) and height decay per wavelength, 1 - H(x + L)/H(x), from the "
+             "gauge array's window between the steady train's arrival and the far wall's "
+             "reflection, as in the channel section (scripts/waves.py; the gauges span about 1 to "
+             "3 m, i.e. 1.3 wavelengths at T = 1 s and 2.6 at T = 0.7 s; negative: the wave grows). "
+             "Pressure noise: RMS of the fluid particles' pressure about a local quadratic fit in "
+             "(x, z) over 0.1 m boxes, for 1.0 < x < 2.8 m and -d < z < -0.03 m, in every frame "
+             "from t = 4 s, over rho g H / 2 (waves.pressure_noise). Cost: wall time per particle "
+             "and step, 1 thread, two runs at a time on this shared machine (indicative). Target "
+             "(issue 6): height loss under 1 % per wavelength at T = 1 s.", ""]
+    jobs = []
+    for ci, case_file in enumerate(cfg["cases"]):
+        opts = CHANNEL_OPTIONS if ci == 0 else CHANNEL_OPTIONS[:cfg["second_rows"]]
+        for label, sets in opts:
+            sets = dict(sets, spacing=cfg["spacing"])
+            jobs.append((case_file, label, "options_" + channel_run_name(case_file, sets), sets))
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(j[2], j[0], cfg["end"], j[3])), jobs))
+    lines += ["| case | option | wavelength error | height decay per wavelength | mean H [mm] | "
+              "pressure noise [rho g H/2] | us per particle-step | status |",
+              "|---|---|---:|---:|---:|---:|---:|---|"]
+    for (case_file, label, name, sets), (outdir, summ, cmd) in results:
+        case = os.path.basename(case_file).replace(".yaml", "")
+        if summ is None or summ.get("status") != "completed":
+            msg = summ.get("message", "no summary") if summ else "no summary"
+            lines.append(f"| {case} | {label} | - | - | - | - | - | failed: {msg} |")
+            continue
+        try:
+            res = waves.analyse_run(outdir)
+            d = float(hywave_io.read_case_value(outdir, "interface.depth", 0.15))
+            noise = waves.pressure_noise(outdir, (1.0, 2.8), (-d, -0.03), 4.0)
+            rel = noise / (1000.0 * 9.81 * 0.5 * res["mean_height"])
+        except Exception as e:  # noqa: BLE001 - reported in the table
+            lines.append(f"| {case} | {label} | - | - | - | - | - | analysis: {e} |")
+            continue
+        lines.append(f"| {case} | {label} | {100 * res['wavelength_error']:+.2f} % | "
+                     f"{100 * res.get('height_decay_per_wavelength', float('nan')):+.2f} % | "
+                     f"{1e3 * res['mean_height']:.1f} | {rel:.3f} | "
+                     f"{summ.get('us_per_particle_step', float('nan')):.2f} | completed |")
+    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -1389,6 +1457,8 @@ def main(argv=None):
                 body += validate_interface_depth(r)
             elif name == "interface":
                 body += validate_interface(r)
+            elif name == "channel_options":
+                body += validate_channel_options(r)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]

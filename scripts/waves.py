@@ -272,6 +272,33 @@ def standing_wave_run(outdir):
     return res
 
 
+def pressure_noise(outdir, x_range, z_range, t0, t1=None, box=0.1):
+    """Particle pressure noise of a run: in every frame between t0 and t1 [s], the fluid particles
+    with x and z in the given ranges [m] are split into boxes `box` wide along x; in each box the
+    pressure is fitted with a quadratic in (x, z) (the wave's and the hydrostatic pressure are
+    smooth on that scale) and the residuals are pooled. Returns their RMS [Pa] (nan: no data)."""
+    res = []
+    for tf, path in hywave_io.read_pvd(outdir):
+        if tf < t0 or (t1 is not None and tf > t1):
+            continue
+        f = hywave_io.read_vtu(path)
+        sel = ((f["kind"] == 0) & (f.x >= x_range[0]) & (f.x <= x_range[1]) &
+               (f.z >= z_range[0]) & (f.z <= z_range[1]))
+        x, z, pr = f.x[sel], f.z[sel], f["pressure"][sel]
+        for xb in np.arange(x_range[0], x_range[1], box):
+            m = (x >= xb) & (x < xb + box)
+            if m.sum() < 12:
+                continue
+            dx, dz = x[m] - (xb + 0.5 * box), z[m] - z[m].mean()
+            A = np.column_stack([np.ones_like(dx), dx, dz, dx * dz, dx * dx, dz * dz])
+            coef, *_ = np.linalg.lstsq(A, pr[m], rcond=None)
+            res.append(pr[m] - A @ coef)
+    if not res:
+        return float("nan")
+    r = np.concatenate(res)
+    return float(np.sqrt(np.mean(r ** 2)))
+
+
 def analyse_run(outdir):
     with open(os.path.join(outdir, "case.yaml")) as f:
         case = yaml.safe_load(f)

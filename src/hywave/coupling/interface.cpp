@@ -22,6 +22,9 @@ constexpr double kUnset = 1e300;
 /// Row particles closer than this many spacings to an end wall are left out of the interpolation
 /// to the nodes (their pressure carries the wall corner's bias).
 constexpr double kEndGap = 1.6;
+/// Width of the binomial low-pass on the dummies' change of velocity with depth [nodes]
+/// (depth_continuation.hpp; 31 is the width measured).
+constexpr int kDummyLowpass = 31;
 
 /// The interface meets the end walls, where the flow has no normal velocity: data are continued
 /// evenly across them (index -j is index j), so the filters keep their full window at the ends.
@@ -195,6 +198,7 @@ HybridInterface::HybridInterface(const Case& c)
     relaxation_left_extra_ =
         c.wavemaker.type == "plunger" ? c.wavemaker.width : 0.5 * c.wavemaker.stroke;
   damp_ = c.interface.short_wave_damping;
+  potential_dummies_ = c.interface.dummy_velocity == "potential";
   quadratic_ = c.interface.bernoulli == "quadratic";
   const bool periodic = c.interface.mean_flow_filter == "periodic" ||
                         (c.interface.mean_flow_filter == "auto" && c.wavemaker.enabled);
@@ -271,6 +275,36 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     group_pinned_[g] = p.x < x0;
     group_relax_[g] = relaxation_weight(p.x);
   }
+  // Columns: the dummies stand in columns under the row's particles; each group particle's
+  // column is headed by the row particle within half a spacing of its x (none: its own), and
+  // its depth is how far below that row particle it rests (columns move rigidly).
+  group_col_.resize(ng);
+  group_depth_.resize(ng);
+  for (std::size_t g = 0; g < ng; ++g) {
+    const double x = s.position[group_particles_[g]].x;
+    const auto it = std::lower_bound(row_x_.begin(), row_x_.end(), x);
+    std::size_t k = static_cast<std::size_t>(it - row_x_.begin());
+    if (k == row_x_.size() || (k > 0 && x - row_x_[k - 1] < row_x_[k] - x)) k = k > 0 ? k - 1 : k;
+    auto col = static_cast<std::int32_t>(g);
+    if (k < row_x_.size() && std::abs(row_x_[k] - x) < 0.5 * l0_)
+      col = group_slot_[row_particles_[k]];
+    group_col_[g] = col;
+    group_depth_[g] = std::max(0.0, group_rest_[static_cast<std::size_t>(col)] - group_rest_[g]);
+  }
+  if (potential_dummies_ && deep_.empty()) {
+    // Built once (the nodes are fixed). Under the wave maker's footprint (left of its far edge
+    // less a spacing, a cosine ramp over the next half spacing) the dummies keep the row's
+    // velocity: the configuration measured on the plunger channels.
+    const std::size_t nn = node_x_.size();
+    std::vector<double> weight(nn, 1.0);
+    for (std::size_t k = 0; k < nn; ++k) {
+      const double dist = (node_x_[k] - x0 - relaxation_left_extra_) / l0_;
+      weight[k] = dist <= -1.0   ? 0.0
+                  : dist >= -0.5 ? 1.0
+                                 : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * (dist + 1.0)));
+    }
+    deep_ = DepthContinuation(nn, node_x_[1] - node_x_[0], kDummyLowpass, weight);
+  }
   // The relaxation's mean speed over the row's free particles (they stand evenly spaced in x):
   // taken off every group particle's relaxation, it leaves the row's volume flux to the BEM.
   relax_mean_ = 0.0;
@@ -297,10 +331,9 @@ double HybridInterface::relaxation_weight(double x) const {
 }
 
 void HybridInterface::move(ParticleSet& s, double dt) const {
-  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
-    const std::uint32_t i = group_particles_[g];
-    s.position[i].z += dt * shape_speed(g, s.velocity[i]);
-  }
+  // A column moves rigidly, with its row particle's velocity.
+  for (std::size_t g = 0; g < group_particles_.size(); ++g)
+    s.position[group_particles_[g]].z += dt * shape_speed(g, s.velocity[group_particles_[column_of(g)]]);
 }
 
 void HybridInterface::to_nodes(std::span<const double> row_values,
@@ -362,11 +395,16 @@ void HybridInterface::prescribe_left_wall(const wavemakers::WaveMaker& wm, doubl
 void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
                                        std::vector<Vec2>& out) const {
   const int m = static_cast<int>(std::min<std::size_t>(node_x_.size(), 4));
+  if (potential_dummies_) deep_.prepare(un, wn);
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     Vec2 v{0.0, 0.0};
+    const double depth = potential_dummies_ && !group_pinned_[g] ? group_depth_[g] : 0.0;
     for (int a = 0; a < m; ++a) {
-      const std::size_t k = group_first_[g] + a;
-      v += Vec2{un[k], wn[k]} * group_w_[g][a];
+      const auto k = static_cast<std::size_t>(group_first_[g] + a);
+      const auto e = static_cast<Eigen::Index>(k);
+      Vec2 vk{un[e], wn[e]};
+      if (depth > 0.0) vk += Vec2{deep_.du(k, depth), deep_.dw(k, depth)};
+      v += vk * group_w_[g][a];
     }
     if (group_pinned_[g]) v.z = 0.0;
     out[g] = v;
@@ -457,8 +495,10 @@ void HybridInterface::finish_step(ParticleSet& s, double dt, double gravity) {
   commit_potential(dt);
   for (std::size_t g = 0; g < group_particles_.size(); ++g) {
     const std::uint32_t i = group_particles_[g];
-    // z^n + dt w^{n+1} (less the relaxation): the predictor moved it with the old velocity.
-    s.position[i].z += dt * (shape_speed(g, group_v_[g]) - shape_speed(g, group_v_old_[g]));
+    // z^n + dt w^{n+1} (less the relaxation): the predictor moved it with the old velocity;
+    // a column moves with its row particle's.
+    const std::size_t col = column_of(g);
+    s.position[i].z += dt * (shape_speed(g, group_v_[col]) - shape_speed(g, group_v_old_[col]));
     s.velocity[i] = group_v_[g];
   }
 }

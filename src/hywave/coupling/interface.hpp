@@ -45,6 +45,15 @@
 //    With a wave maker the running means are taken over its last period instead
 //    (interface.mean_flow_filter = periodic, the default there): waves at its period and
 //    harmonics then pass untouched, and a bias is gone within a period.
+// The row's dummy particles stand for the lower region's water just below the row, and the MPS
+// operators read their velocity (the velocity divergence of the mixed PPE source above all).
+// With interface.dummy_velocity = row (the default) every dummy of a column carries the row's
+// (u, w): a field with du/dx != 0 but dw/dz = 0, whose spurious divergence (~k w in deep water)
+// puts a pressure in phase with w into the PPE source next to the row, i.e. a net power through
+// the interface (scripts/interface_diagnostics.py measured it: the fluid just above lags the
+// row's u by ~0.2 rad). With `potential` each dummy carries the lower region's flow continued
+// to its own depth (depth_continuation.hpp: Poisson kernel, its smooth part only). Either way
+// a column moves rigidly with its row particle, so the wall's number density never changes.
 // The BEM's upper boundary is the row itself, z = -(d + l0/2); the polyline z = -d is where the
 // fluid sees its boundary.
 //
@@ -75,6 +84,7 @@
 
 #include "hywave/bem/mesh.hpp"
 #include "hywave/bem/solver.hpp"
+#include "hywave/coupling/depth_continuation.hpp"
 #include "hywave/io/case.hpp"
 #include "hywave/neighbors/neighbor_list.hpp"
 #include "hywave/particles/particle_set.hpp"
@@ -199,9 +209,12 @@ class HybridInterface {
   /// at the full length (relaxation = ends); at the left end the zone is measured from the
   /// wave maker's far edge (plunger: its width; piston, flap: half the stroke).
   double relaxation_weight(double x) const;
-  /// Velocity of every group particle from nodal (u, w): cubic Lagrange interpolation at its x.
+  /// Velocity of every group particle from nodal (u, w): cubic Lagrange interpolation at its x,
+  /// plus, with interface.dummy_velocity = potential, a dummy's change of velocity with depth.
   void group_velocities(const Eigen::VectorXd& un, const Eigen::VectorXd& wn,
                         std::vector<Vec2>& out) const;
+  /// Group slot of the row particle heading group slot g's column (the column moves with it).
+  std::size_t column_of(std::size_t g) const { return static_cast<std::size_t>(group_col_[g]); }
 
   /// Phi_nodes = phi_ + dt * rate, BEM solve, velocities of the group into group_v_.
   void solve_velocities(double dt);
@@ -236,6 +249,10 @@ class HybridInterface {
   std::vector<std::int32_t> group_first_;       // Lagrange stencils nodes -> group particles
   std::vector<std::array<double, 4>> group_w_;
   std::vector<std::int32_t> group_slot_;  // particle -> index in group_particles_ or -1
+  std::vector<std::int32_t> group_col_;   // per group slot: slot of its column's row particle
+  std::vector<double> group_depth_;       // per group slot: depth below its row particle [m]
+  bool potential_dummies_ = false;        ///< interface.dummy_velocity == "potential"
+  mutable DepthContinuation deep_;        // the dummies' change of velocity with depth
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
   double relaxation_length_ = 0.0;  ///< 0: the relaxation acts everywhere [m]

@@ -131,6 +131,9 @@ struct InterfaceSpec {
   /// not (the row's mean height may then drift; docs/case-format.md has the measurements: in
   /// the plunger channel `conserved` made the row at the wave-maker wall unstable).
   std::string relaxation_volume = "free";
+  /// Velocity the row's dummy particles carry (coupling/interface.hpp): "row", the row's velocity
+  /// down the whole column; "potential", the lower region's flow continued to each one's depth.
+  std::string dummy_velocity = "row";
   /// Damp the interface potential's waves shorter than ~10 nodes each step (see interface.hpp).
   bool short_wave_damping = true;
   /// Bernoulli equation that integrates the interface potential: "linear" (seed eq. 4,

@@ -312,6 +312,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.relaxation = r.choice("relaxation", in.relaxation, {"ends", "everywhere"});
   in.relaxation_length = r.number("relaxation_length", in.relaxation_length, greater_than(0.0));
   in.relaxation_volume = r.choice("relaxation_volume", in.relaxation_volume, {"conserved", "free"});
+  in.dummy_velocity = r.choice("dummy_velocity", in.dummy_velocity, {"potential", "row"});
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
   in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
@@ -960,6 +961,7 @@ std::string resolved_case_yaml(const Case& c) {
   emit_name(out, "relaxation", c.interface.relaxation);
   emit_number(out, "relaxation_length", c.interface.relaxation_length);
   emit_name(out, "relaxation_volume", c.interface.relaxation_volume);
+  emit_name(out, "dummy_velocity", c.interface.dummy_velocity);
   out << YAML::Key << "short_wave_damping" << YAML::Value << c.interface.short_wave_damping;
   emit_name(out, "bernoulli", c.interface.bernoulli);
   emit_number(out, "mean_flow_time", c.interface.mean_flow_time);
