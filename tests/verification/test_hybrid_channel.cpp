@@ -281,6 +281,23 @@ TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
   EXPECT_NEAR(s_all - s_none, drain, 0.5 * drain) << rates;
 }
 
+// interface.dummy_velocity = potential: the dummies carry the lower region's flow at their depth,
+// which takes the spurious velocity divergence of the row-copying dummies out of the PPE source
+// and with it most of the standing wave's numerical decay (8 s fits, l0 = 0.01 m: 0.057 /s with
+// the row's velocity, 0.009 /s with potential dummies and relaxation = slow). Over this shorter
+// record the decay with potential dummies must be lower by at least 0.025 /s.
+TEST(HybridChannel, PotentialDummiesRemoveMostOfTheWaveDecay) {
+  const Sloshing row = run_sloshing(2.5, "");
+  const Sloshing pot = run_sloshing(2.5, ", dummy_velocity: potential, relaxation: slow");
+  ASSERT_EQ(row.lost + pot.lost, 0u);
+  double amp = 0.0;
+  const double omega =
+      best_frequency(row.t, row.mode, 2 * std::numbers::pi / row.period_theory, &amp);
+  const double s_row = decay_rate(row, omega), s_pot = decay_rate(pot, omega);
+  std::printf("decay rates [1/s]: row %.4f, potential %.4f\n", s_row, s_pot);
+  EXPECT_LT(s_pot, s_row - 0.025) << "row " << s_row << ", potential " << s_pot;
+}
+
 // interface.relaxation_volume = conserved: the relaxation reshapes the row but moves no water
 // through it, so the row's mean height stays where it started (the BEM's flux through the
 // interface sums to zero; the free relaxation raised the row's mean by about 1.4 mm in the

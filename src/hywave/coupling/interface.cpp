@@ -189,7 +189,8 @@ HybridInterface::HybridInterface(const Case& c)
   if (c.absorber.enabled) absorber_.emplace(c);
   l0_ = l0;
   relaxation_time_ = c.interface.relaxation_time;
-  relaxation_length_ = c.interface.relaxation == "ends" ? c.interface.relaxation_length : 0.0;
+  relaxation_length_ = c.interface.relaxation == "everywhere" ? 0.0 : c.interface.relaxation_length;
+  slow_relaxation_ = c.interface.relaxation == "slow" && relaxation_time_ > 0.0;
   relaxation_conserves_volume_ = c.interface.relaxation_volume == "conserved";
   // The left zone starts past the wave maker's footprint: the plunger's wedge covers
   // 0 <= x <= width, a piston or flap sweeps half its stroke about x = 0.
@@ -209,7 +210,7 @@ HybridInterface::HybridInterface(const Case& c)
   lap_coef_ = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap);
 }
 
-void HybridInterface::build_layout(const ParticleSet& s) {
+void HybridInterface::build_layout(const ParticleSet& s, double dt) {
   const std::size_t n = s.size();
   row_particles_.clear();
   group_particles_.clear();
@@ -262,6 +263,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
   group_z_.resize(ng);
   group_pinned_.resize(ng);
   group_relax_.resize(ng);
+  group_slow_.assign(ng, 0.0);
   for (std::size_t g = 0; g < ng; ++g) {
     const std::uint32_t i = group_particles_[g];
     const Vec2 p = s.position[i];
@@ -272,6 +274,13 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     if (rest_z_by_id_[id] == kUnset) rest_z_by_id_[id] = p.z;  // first sight: at rest
     group_rest_[g] = rest_z_by_id_[id];
     group_z_[g] = p.z;
+    if (slow_relaxation_) {
+      // The displacement's running mean, time constant relaxation_time (exponential; at t + dt).
+      if (id >= slow_by_id_.size()) slow_by_id_.resize(id + 1, 0.0);
+      double& m = slow_by_id_[id];
+      m += std::min(1.0, dt / relaxation_time_) * (p.z - group_rest_[g] - m);
+      group_slow_[g] = m;
+    }
     group_pinned_[g] = p.x < x0;
     group_relax_[g] = relaxation_weight(p.x);
   }
@@ -314,7 +323,7 @@ void HybridInterface::build_layout(const ParticleSet& s) {
     for (std::uint32_t i : row_particles_) {
       const auto g = static_cast<std::size_t>(group_slot_[i]);
       if (group_pinned_[g]) continue;
-      sum += group_relax_[g] * (group_z_[g] - group_rest_[g]);
+      sum += relaxation_offset(g);
       ++count;
     }
     if (count > 0) relax_mean_ = sum / static_cast<double>(count);
@@ -413,7 +422,7 @@ void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::V
 
 void HybridInterface::begin_step(ParticleSet& s, double dt, double gravity) {
   gravity_ = gravity;
-  build_layout(s);
+  build_layout(s, dt);
   if (implicit_) move(s, dt);  // predictor with the old velocity
   rates(s);
   solve_velocities(dt);

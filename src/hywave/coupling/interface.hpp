@@ -34,6 +34,10 @@
 //    with the wave pressure (the row moves less than the flux says), which drains a wave's
 //    amplitude at sinh(2k(h - d)) / (2 tau sinh(2kh)) per second: acting everywhere, it doubled
 //    the height loss along the T = 1 s channel (19.8 % per wavelength against 10.0 % without).
+//    With interface.relaxation = slow, outside the end zones the row's running-mean offset
+//    (time constant tau) is pulled back instead of its offset: a wave enters that mean reduced
+//    by omega tau and in quadrature, so its drain is (omega tau)^2 smaller, while a slow drift
+//    of the row's shape (neutral: nothing in the hybrid model restores it) is damped everywhere.
 //  * steady flow through the interface is filtered out (interface.mean_flow_time, tau, default
 //    10 s): the row is a membrane, and a steady bias of the rate along it (under the wave
 //    maker the mean pressure is lower than elsewhere by ~0.5 mm of head, from the mean flow the
@@ -52,8 +56,10 @@
 // puts a pressure in phase with w into the PPE source next to the row, i.e. a net power through
 // the interface (scripts/interface_diagnostics.py measured it: the fluid just above lags the
 // row's u by ~0.2 rad). With `potential` each dummy carries the lower region's flow continued
-// to its own depth (depth_continuation.hpp: Poisson kernel, its smooth part only). Either way
-// a column moves rigidly with its row particle, so the wall's number density never changes.
+// to its own depth (depth_continuation.hpp: a second-order series in depth, its smooth part
+// only). That leaves the row no damping of a slow drift of its shape, so it wants
+// interface.relaxation = slow (above). Either way a column moves rigidly with its row
+// particle, so the wall's number density never changes.
 // The BEM's upper boundary is the row itself, z = -(d + l0/2); the polyline z = -d is where the
 // fluid sees its boundary.
 //
@@ -189,7 +195,7 @@ class HybridInterface {
   void load_state(io::CheckpointReader& r);
 
  private:
-  void build_layout(const ParticleSet& s);
+  void build_layout(const ParticleSet& s, double dt);
   /// Lagrange to nodes then filter: per-row-particle values -> filtered nodal values (the row
   /// next to the end walls excluded and continued evenly across them).
   void to_nodes(std::span<const double> row_values, std::vector<double>& nodal) const;
@@ -201,8 +207,16 @@ class HybridInterface {
   /// height at rest (interface.relaxation_time; see the header).
   double shape_speed(std::size_t g, Vec2 v) const {
     if (relaxation_time_ <= 0.0) return v.z;
-    const double offset = group_relax_[g] * (group_z_[g] - group_rest_[g]);
+    const double offset = relaxation_offset(g);
     return v.z - (group_pinned_[g] ? offset : offset - relax_mean_) / relaxation_time_;
+  }
+  /// The displacement the relaxation pulls back: within the end zones the group particle's
+  /// offset from its height at rest, weighted by relaxation_weight; with relaxation = slow, plus
+  /// elsewhere the offset's running mean (time constant relaxation_time), so that the row's slow
+  /// drift is pulled back everywhere while its waves are not (see the header).
+  double relaxation_offset(std::size_t g) const {
+    const double w = group_relax_[g];
+    return w * (group_z_[g] - group_rest_[g]) + (slow_relaxation_ ? (1.0 - w) * group_slow_[g] : 0.0);
   }
   /// Weight of the relaxation at x: 1 everywhere (interface.relaxation = everywhere), or 1 within
   /// half of interface.relaxation_length of an end of the lower region, tapering to 0 (cosine)
@@ -258,6 +272,9 @@ class HybridInterface {
   double relaxation_length_ = 0.0;  ///< 0: the relaxation acts everywhere [m]
   double relaxation_left_extra_ = 0.0;  ///< wave maker's footprint added to the left zone [m]
   std::vector<double> group_relax_;  // per group particle: relaxation_weight at its x
+  bool slow_relaxation_ = false;     ///< interface.relaxation == "slow"
+  std::vector<double> slow_by_id_;   // running mean of each group particle's offset, by id [m]
+  std::vector<double> group_slow_;   // per group particle: slow_by_id_ at layout time [m]
   bool relaxation_conserves_volume_ = true;  ///< interface.relaxation_volume == "conserved"
   double relax_mean_ = 0.0;  // mean of group_relax_ (z - rest) over the free row [m]
   bool damp_ = true;

@@ -59,6 +59,7 @@ void HybridInterface::save_state(io::CheckpointWriter& w) const {
   w.boolean(wall_flux_);
   w.f64(gravity_);
   w.f64s(rest_z_by_id_);
+  w.f64s(slow_by_id_);
   w.f64(solve_s_);
   w.f64(exchange_s_);
   high_pass_.save_state(w);
@@ -76,6 +77,7 @@ void HybridInterface::load_state(io::CheckpointReader& r) {
   wall_flux_ = r.boolean();
   gravity_ = r.f64();
   rest_z_by_id_ = r.f64s();
+  slow_by_id_ = r.f64s();
   solve_s_ = r.f64();
   exchange_s_ = r.f64();
   high_pass_.load_state(r);

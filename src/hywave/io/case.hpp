@@ -123,7 +123,7 @@ struct InterfaceSpec {
   double relaxation_time = 2.0;
   /// Where the relaxation acts: "ends" (within relaxation_length of the lower region's ends, the
   /// left one measured from the wave maker's far edge,
-  /// tapered) or "everywhere".
+  /// tapered), "everywhere", or "slow" (ends, plus elsewhere the offset's running mean).
   std::string relaxation = "ends";
   double relaxation_length = 0.3;  ///< [m]
   /// "conserved": the relaxation's net volume flux along the row is taken out again evenly

@@ -309,7 +309,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.smoothing_width = r.integer("smoothing_width", in.smoothing_width, 1);
   in.coupling = r.choice("coupling", in.coupling, {"implicit", "explicit"});
   in.relaxation_time = r.number("relaxation_time", in.relaxation_time, at_least(0.0));
-  in.relaxation = r.choice("relaxation", in.relaxation, {"ends", "everywhere"});
+  in.relaxation = r.choice("relaxation", in.relaxation, {"ends", "everywhere", "slow"});
   in.relaxation_length = r.number("relaxation_length", in.relaxation_length, greater_than(0.0));
   in.relaxation_volume = r.choice("relaxation_volume", in.relaxation_volume, {"conserved", "free"});
   in.dummy_velocity = r.choice("dummy_velocity", in.dummy_velocity, {"potential", "row"});

@@ -29,7 +29,7 @@ namespace hywave::io {
 
 /// Bumped whenever what a checkpoint holds changes; a file of another version is refused.
 /// 2: the run section records the hywave version that wrote it.
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 
 /// Bytes of the file header in front of the payload.
