@@ -93,7 +93,7 @@ SETTINGS = {
                             "cases": ["examples/channel_T1.0_h0.5.yaml",
                                       "examples/channel_T0.7_h0.5.yaml"],
                             # the second case gets only the first `second_rows` options
-                            "second_rows": 2},
+                            "second_rows": 3},
     },
     "quick": {
         # quick spacings are whole fractions of every interface depth (0.1, 0.15, 0.2, 0.25 m)
@@ -118,6 +118,8 @@ SETTINGS = {
 CHANNEL_OPTIONS = [
     ("hybrid, defaults", {}),
     ("interface.dummy_velocity = potential", {"interface.dummy_velocity": "potential"}),
+    ("dummy_velocity = potential, interface.relaxation = slow",
+     {"interface.dummy_velocity": "potential", "interface.relaxation": "slow"}),
     ("mps.shifting = fickian", {"mps.shifting": "fickian"}),
     ("dummy_velocity = potential, mps.shifting = fickian",
      {"interface.dummy_velocity": "potential", "mps.shifting": "fickian"}),
