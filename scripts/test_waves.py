@@ -55,5 +55,34 @@ class GodaSuzuki(unittest.TestCase):
         self.assertFalse(waves.goda_suzuki(t, e1, e2, period, half * 1.01, depth)["spacing_ok"])
 
 
+class PressureNoise(unittest.TestCase):
+    """waves.pressure_residuals: a smooth wave field leaves (almost) nothing; added noise is
+    recovered at its RMS."""
+
+    def field(self, seed):
+        rng = np.random.default_rng(seed)
+        x, z = np.meshgrid(np.arange(0.0, 3.0, 0.01), np.arange(-0.15, 0.0, 0.01))
+        x = x.ravel() + 0.002 * rng.standard_normal(x.size)  # particles off the lattice
+        z = z.ravel() + 0.002 * rng.standard_normal(z.size)
+        k = 2 * math.pi / 1.5
+        p = 1000 * 9.81 * (0.0 - z) + 150.0 * np.cos(k * x) * np.exp(k * z)
+        return x, z, p, rng
+
+    def test_smooth_wave_leaves_little(self):
+        x, z, p, _ = self.field(1)
+        r = waves.pressure_residuals(x, z, p, (1.0, 2.8), (-0.15, -0.03))
+        self.assertGreater(r.size, 1000)
+        # the quadratic misses the wave's cubic part: ~(k box)^3/48 of 150 Pa
+        self.assertLess(np.sqrt(np.mean(r ** 2)), 0.5)
+
+    def test_noise_is_recovered(self):
+        x, z, p, rng = self.field(2)
+        p = p + 20.0 * rng.standard_normal(p.size)
+        r = waves.pressure_residuals(x, z, p, (1.0, 2.8), (-0.15, -0.03))
+        # six coefficients per box of ~120 particles take ~5 % of the variance; the RMS of 2151
+        # samples scatters by ~1.5 %
+        self.assertAlmostEqual(np.sqrt(np.mean(r ** 2)) / 20.0, 0.975, delta=0.05)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -272,31 +272,36 @@ def standing_wave_run(outdir):
     return res
 
 
+def pressure_residuals(x, z, p, x_range, z_range, box=0.1):
+    """One frame's particles (x, z [m], pressure p [Pa]): those with x and z in the ranges are
+    split into boxes `box` wide along x; in each box p is fitted with a quadratic in (x, z) (the
+    wave's and the hydrostatic pressure are smooth on that scale). Returns the residuals."""
+    sel = (x >= x_range[0]) & (x <= x_range[1]) & (z >= z_range[0]) & (z <= z_range[1])
+    x, z, p = x[sel], z[sel], p[sel]
+    res = []
+    for xb in np.arange(x_range[0], x_range[1], box):
+        m = (x >= xb) & (x < xb + box)
+        if m.sum() < 12:
+            continue
+        dx, dz = x[m] - (xb + 0.5 * box), z[m] - z[m].mean()
+        A = np.column_stack([np.ones_like(dx), dx, dz, dx * dz, dx * dx, dz * dz])
+        coef, *_ = np.linalg.lstsq(A, p[m], rcond=None)
+        res.append(p[m] - A @ coef)
+    return np.concatenate(res) if res else np.zeros(0)
+
+
 def pressure_noise(outdir, x_range, z_range, t0, t1=None, box=0.1):
-    """Particle pressure noise of a run: in every frame between t0 and t1 [s], the fluid particles
-    with x and z in the given ranges [m] are split into boxes `box` wide along x; in each box the
-    pressure is fitted with a quadratic in (x, z) (the wave's and the hydrostatic pressure are
-    smooth on that scale) and the residuals are pooled. Returns their RMS [Pa] (nan: no data)."""
+    """Particle pressure noise of a run: the RMS [Pa] of pressure_residuals of the fluid particles
+    over every frame between t0 and t1 [s] (nan: no data)."""
     res = []
     for tf, path in hywave_io.read_pvd(outdir):
         if tf < t0 or (t1 is not None and tf > t1):
             continue
         f = hywave_io.read_vtu(path)
-        sel = ((f["kind"] == 0) & (f.x >= x_range[0]) & (f.x <= x_range[1]) &
-               (f.z >= z_range[0]) & (f.z <= z_range[1]))
-        x, z, pr = f.x[sel], f.z[sel], f["pressure"][sel]
-        for xb in np.arange(x_range[0], x_range[1], box):
-            m = (x >= xb) & (x < xb + box)
-            if m.sum() < 12:
-                continue
-            dx, dz = x[m] - (xb + 0.5 * box), z[m] - z[m].mean()
-            A = np.column_stack([np.ones_like(dx), dx, dz, dx * dz, dx * dx, dz * dz])
-            coef, *_ = np.linalg.lstsq(A, pr[m], rcond=None)
-            res.append(pr[m] - A @ coef)
-    if not res:
-        return float("nan")
-    r = np.concatenate(res)
-    return float(np.sqrt(np.mean(r ** 2)))
+        fl = f["kind"] == 0
+        res.append(pressure_residuals(f.x[fl], f.z[fl], f["pressure"][fl], x_range, z_range, box))
+    r = np.concatenate(res) if res else np.zeros(0)
+    return float(np.sqrt(np.mean(r ** 2))) if r.size else float("nan")
 
 
 def analyse_run(outdir):
