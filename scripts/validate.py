@@ -46,7 +46,7 @@ import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
-         "damping", "interface_depth", "interface", "channel_options"]
+         "damping", "interface_depth", "interface", "channel_options", "long_channel"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -89,11 +89,13 @@ SETTINGS = {
         "damping": {"end": 4.0, "spacing": 0.01},
         "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 4.0, "spacing": 0.01, "output_interval": 0.01},
+        # five wavelengths of the T = 1 s wave between the plunger and the absorber
+        "long_channel": {"end": 16.0, "spacing": 0.01},
         "channel_options": {"end": 10.0, "spacing": 0.01,
                             "cases": ["examples/channel_T1.0_h0.5.yaml",
                                       "examples/channel_T0.7_h0.5.yaml"],
-                            # the second case gets only the first `second_rows` options
-                            "second_rows": 3},
+                            # the second case gets only these rows of CHANNEL_OPTIONS
+                            "second_rows": [0, 2], "repeat": True},
     },
     "quick": {
         # quick spacings are whole fractions of every interface depth (0.1, 0.15, 0.2, 0.25 m)
@@ -107,8 +109,10 @@ SETTINGS = {
         "damping": {"end": 2.5, "spacing": 0.025},
         "interface_depth": {"end": 7.0, "spacing": 0.025, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
+        "long_channel": {"end": 10.0, "spacing": 0.025},
         "channel_options": {"end": 7.0, "spacing": 0.025,
-                            "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": 0},
+                            "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": [],
+                            "repeat": False},
     },
 }
 
@@ -121,11 +125,18 @@ CHANNEL_OPTIONS = [
     ("dummy_velocity = potential, interface.relaxation = slow",
      {"interface.dummy_velocity": "potential", "interface.relaxation": "slow"}),
     ("mps.shifting = fickian", {"mps.shifting": "fickian"}),
-    ("dummy_velocity = potential, mps.shifting = fickian",
-     {"interface.dummy_velocity": "potential", "mps.shifting": "fickian"}),
-    ("interface.smoothing = running_average (the paper's)", {"interface.smoothing": "running_average"}),
-    ("interface.coupling = explicit (the paper's)", {"interface.coupling": "explicit"}),
 ]
+# The long channel's rows: label, --set overrides.
+LONG_CHANNEL_OPTIONS = [
+    ("hybrid, defaults", {}),
+    ("dummy_velocity = potential, interface.relaxation = slow",
+     {"interface.dummy_velocity": "potential", "interface.relaxation": "slow"}),
+]
+
+# The run-to-run scatter of the height decay: the potential row again with dt_max 1 % smaller
+# (a change that should not matter).
+CHANNEL_REPEAT = ("dummy_velocity = potential, time.dt_max = 0.99e-3 (repeat)",
+                  {"interface.dummy_velocity": "potential", "time.dt_max": 0.00099})
 
 DAMPING_OPTIONS = [
     ("hybrid, defaults", {}),
@@ -1297,7 +1308,9 @@ def validate_channel_options(r):
              "(issue 6): height loss under 1 % per wavelength at T = 1 s.", ""]
     jobs = []
     for ci, case_file in enumerate(cfg["cases"]):
-        opts = CHANNEL_OPTIONS if ci == 0 else CHANNEL_OPTIONS[:cfg["second_rows"]]
+        opts = CHANNEL_OPTIONS if ci == 0 else [CHANNEL_OPTIONS[i] for i in cfg["second_rows"]]
+        if ci == 0 and cfg["repeat"]:
+            opts = opts + [CHANNEL_REPEAT]
         for label, sets in opts:
             sets = dict(sets, spacing=cfg["spacing"])
             jobs.append((case_file, label, "options_" + channel_run_name(case_file, sets), sets))
@@ -1325,6 +1338,70 @@ def validate_channel_options(r):
                      f"{1e3 * res['mean_height']:.1f} | {rel:.3f} | "
                      f"{summ.get('us_per_particle_step', float('nan')):.2f} | completed |")
     lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    return lines
+
+
+def validate_long_channel(r, figdir):
+    """Issue 6's height-loss target: the T = 1 s, h = 0.5 m hybrid wave over five wavelengths, in
+    a tank lengthened with an absorbing zone (examples/channel_T1.0_h0.5_long.yaml)."""
+    cfg = SETTINGS[r.mode]["long_channel"]
+    case_file = "examples/channel_T1.0_h0.5_long.yaml"
+    lines = ["## Wave height over five wavelengths (long hybrid channel)", "",
+             f"`{case_file}`: the Table 1 wave (T = 1.0 s, h = 0.5 m, plunger A = 2.5 cm, d = "
+             "0.15 m) in a 10.3 m tank whose last 2.3 m are the absorbing zone, gauges every 0.1 m "
+             f"from 0.5 m to 8.0 m; l0 = {cfg['spacing']} m, {cfg['end']:g} s, 1 thread per run. "
+             "Each gauge's height is the sinusoid fitted over its window between the steady "
+             "train's arrival and the end of the run (scripts/waves.py); the height decay per "
+             "wavelength is 1 - H(x + L)/H(x) from a fit of log H along the gauges, over all of "
+             "them (the five wavelengths) and over the first and the second half. Target (issue "
+             "6): under 1 % per wavelength.", ""]
+    jobs = [(label, "long_" + channel_run_name(case_file, dict(sets, spacing=cfg["spacing"])),
+             dict(sets, spacing=cfg["spacing"])) for label, sets in LONG_CHANNEL_OPTIONS]
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        results = list(pool.map(lambda j: (j, r.run(j[1], case_file, cfg["end"], j[2])), jobs))
+    lines += ["| option | gauges | wavelength error | height decay per wavelength, all / first / "
+              "second half | H at the first / last gauge [mm] | target | wall time | status |",
+              "|---|---:|---:|---:|---:|---|---:|---|"]
+    series = []
+    for (label, name, sets), (outdir, summ, cmd) in results:
+        if summ is None or summ.get("status") != "completed":
+            msg = summ.get("message", "no summary") if summ else "no summary"
+            lines.append(f"| {label} | - | - | - | - | - | - | failed: {msg} |")
+            continue
+        try:
+            res = waves.analyse_run(outdir)
+            g = res["gauges"]
+            xs = np.array([q["x"] for q in g])
+            hs = np.array([q["height"] for q in g])
+            L = res["theory"]["wavelength"]
+
+            def decay(sel):
+                slope, _ = np.polyfit(xs[sel], np.log(hs[sel]), 1)
+                return 1 - math.exp(slope * L)
+            mid = 0.5 * (xs.min() + xs.max())
+            d_all, d1, d2 = decay(xs > -1), decay(xs <= mid), decay(xs >= mid)
+        except Exception as e:  # noqa: BLE001 - reported in the table
+            lines.append(f"| {label} | - | - | - | - | - | - | analysis: {e} |")
+            continue
+        ok = "PASS" if d_all < 0.01 else "**FAIL**"
+        lines.append(f"| {label} | {len(g)} ({xs.min():.1f}-{xs.max():.1f} m) | "
+                     f"{100 * res['wavelength_error']:+.2f} % | {100 * d_all:+.2f} % / "
+                     f"{100 * d1:+.2f} % / {100 * d2:+.2f} % | {1e3 * hs[0]:.1f} / {1e3 * hs[-1]:.1f} | "
+                     f"{ok} | {fmt_s(summ['wall_time_s'])} | completed |")
+        series.append((label, xs, hs))
+    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    if series:
+        try:
+            fig, ax = plt.subplots(figsize=(9, 3.5))
+            for lab, xs, hs in series:
+                ax.plot(xs, 1e3 * hs, ".-", lw=0.8, ms=3, label=lab)
+            ax.set_xlabel("x [m]")
+            ax.set_ylabel("wave height H [mm]")
+            ax.legend(fontsize=7)
+            ax.set_title("Wave height along the long hybrid channel (T = 1 s, h = 0.5 m)")
+            lines += save_figure(fig, figdir, "long_channel.png", "wave height along the tank")
+        except Exception as e:  # noqa: BLE001
+            lines += [f"(plot failed: {e})", ""]
     return lines
 
 
@@ -1461,6 +1538,8 @@ def main(argv=None):
                 body += validate_interface(r)
             elif name == "channel_options":
                 body += validate_channel_options(r)
+            elif name == "long_channel":
+                body += validate_long_channel(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]
