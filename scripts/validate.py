@@ -92,9 +92,9 @@ SETTINGS = {
         # five wavelengths of the T = 1 s wave between the plunger and the absorber
         "long_channel": {"end": 16.0, "spacing": 0.01},
         "channel_options": {"end": 10.0, "spacing": 0.01,
-                            "cases": ["examples/channel_T1.0_h0.5.yaml",
-                                      "examples/channel_T0.7_h0.5.yaml"],
-                            # the second case gets only these rows of CHANNEL_OPTIONS
+                            # a second case (e.g. examples/channel_T0.7_h0.5.yaml) gets only
+                            # the rows of CHANNEL_OPTIONS in second_rows
+                            "cases": ["examples/channel_T1.0_h0.5.yaml"],
                             "second_rows": [0, 2], "repeat": True},
     },
     "quick": {
@@ -1295,12 +1295,14 @@ def validate_channel_options(r):
     Runs are named options_* (their own folders: the channel section's runs are not touched)."""
     cfg = SETTINGS[r.mode]["channel_options"]
     lines = ["## Wave damping along the channel: the options", "",
-             f"The hybrid plunger channels (Table 1), l0 = {cfg['spacing']} m, {cfg['end']:g} s, once "
+             f"The hybrid plunger channel{'s' if len(cfg['cases']) > 1 else ''} "
+             f"({', '.join('`' + c + '`' for c in cfg['cases'])}), l0 = {cfg['spacing']} m, {cfg['end']:g} s, once "
              "per option (each row is the case with the `--set` overrides named). Wavelength error "
              "(against linear theory) and height decay per wavelength, 1 - H(x + L)/H(x), from the "
              "gauge array's window between the steady train's arrival and the far wall's "
-             "reflection, as in the channel section (scripts/waves.py; the gauges span about 1 to "
-             "3 m, i.e. 1.3 wavelengths at T = 1 s and 2.6 at T = 0.7 s; negative: the wave grows). "
+             "reflection, as in the channel section (scripts/waves.py; the analysed gauges span "
+             "0.4 to 2.6 m, i.e. 1.45 wavelengths at T = 1 s; negative: the wave grows; the repeat row "
+             "with dt_max 1 % smaller shows the metrics' run-to-run scatter). "
              "Pressure noise: RMS of the fluid particles' pressure about a local quadratic fit in "
              "(x, z) over 0.1 m boxes, for 1.0 < x < 2.8 m and -d < z < -0.03 m, in every frame "
              "from t = 4 s, over rho g H / 2 (waves.pressure_noise). Cost: wall time per particle "
