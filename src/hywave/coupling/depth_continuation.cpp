@@ -21,8 +21,8 @@ int reflected(int i, int n, bool odd, double& sign) {
 /// the low-pass `bin` with the parity `odd_out` of the component the term changes, rows scaled
 /// by `weight`.
 Eigen::SparseMatrix<double, Eigen::RowMajor> assemble(int n, const double (&d)[3], bool odd_in,
-                                                       const std::vector<double>& bin, bool odd_out,
-                                                       const std::vector<double>& weight) {
+                                                      const std::vector<double>& bin, bool odd_out,
+                                                      const std::vector<double>& weight) {
   const int hb = static_cast<int>(bin.size() / 2);
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(n) * bin.size() * 3);
@@ -64,8 +64,9 @@ DepthContinuation::DepthContinuation(std::size_t nodes, double h, int lowpass_wi
     c = c * (hb - j) / (hb + j + 1);
   }
   for (double& b : bin) b /= sum;
-  const double d1[3] = {-0.5 / h, 0.0, 0.5 / h}, d2[3] = {1.0 / (h * h), -2.0 / (h * h), 1.0 / (h * h)};
-  constexpr bool odd = true, even = false;  // u is odd across the walls, w even
+  const double d1[3] = {-0.5 / h, 0.0, 0.5 / h},
+               d2[3] = {1.0 / (h * h), -2.0 / (h * h), 1.0 / (h * h)};
+  constexpr bool odd = true, even = false;             // u is odd across the walls, w even
   wx_op_ = assemble(n, d1, even, bin, odd, weight);    // changes u
   uxx_op_ = assemble(n, d2, odd, bin, odd, weight);    // changes u
   ux_op_ = assemble(n, d1, odd, bin, even, weight);    // changes w

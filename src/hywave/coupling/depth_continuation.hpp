@@ -23,11 +23,10 @@
 // A per-node weight (0 to 1) scales the change: the caller leaves it out under a wave maker's
 // footprint.
 #pragma once
-#include <cstddef>
-#include <vector>
-
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+#include <cstddef>
+#include <vector>
 
 namespace hywave::coupling {
 

@@ -203,8 +203,7 @@ HybridInterface::HybridInterface(const Case& c)
   quadratic_ = c.interface.bernoulli == "quadratic";
   const bool periodic = c.interface.mean_flow_filter == "periodic" ||
                         (c.interface.mean_flow_filter == "auto" && c.wavemaker.enabled);
-  high_pass_.reset(node_x_.size(), c.interface.mean_flow_time,
-                   periodic ? c.wavemaker.period : 0.0);
+  high_pass_.reset(node_x_.size(), c.interface.mean_flow_time, periodic ? c.wavemaker.period : 0.0);
   const auto ref = mps::reference_values(c.spacing, c.mps.re_number_density, c.mps.re_laplacian);
   re_lap_ = ref.re_lap;
   lap_coef_ = 2.0 * mps::kDim / (ref.lambda * ref.n0_lap);
@@ -342,7 +341,8 @@ double HybridInterface::relaxation_weight(double x) const {
 void HybridInterface::move(ParticleSet& s, double dt) const {
   // A column moves rigidly, with its row particle's velocity.
   for (std::size_t g = 0; g < group_particles_.size(); ++g)
-    s.position[group_particles_[g]].z += dt * shape_speed(g, s.velocity[group_particles_[column_of(g)]]);
+    s.position[group_particles_[g]].z +=
+        dt * shape_speed(g, s.velocity[group_particles_[column_of(g)]]);
 }
 
 void HybridInterface::to_nodes(std::span<const double> row_values,

@@ -216,7 +216,8 @@ class HybridInterface {
   /// drift is pulled back everywhere while its waves are not (see the header).
   double relaxation_offset(std::size_t g) const {
     const double w = group_relax_[g];
-    return w * (group_z_[g] - group_rest_[g]) + (slow_relaxation_ ? (1.0 - w) * group_slow_[g] : 0.0);
+    return w * (group_z_[g] - group_rest_[g]) +
+           (slow_relaxation_ ? (1.0 - w) * group_slow_[g] : 0.0);
   }
   /// Weight of the relaxation at x: 1 everywhere (interface.relaxation = everywhere), or 1 within
   /// half of interface.relaxation_length of an end of the lower region, tapering to 0 (cosine)
@@ -241,10 +242,10 @@ class HybridInterface {
   int width_;
   double z_bem_;
   std::unique_ptr<bem::LowerRegionSolver> bem_;
-  Eigen::VectorXd q_walls_;                  ///< prescribed wall fluxes [m/s] (prescribe_left_wall)
-  std::vector<int> left_slots_;              ///< their slots on the left wall
-  std::vector<Vec2> slot_points_;            ///< point of each wall slot [m]
-  bool wall_flux_ = false;                   ///< q_walls_ is not all zero
+  Eigen::VectorXd q_walls_;        ///< prescribed wall fluxes [m/s] (prescribe_left_wall)
+  std::vector<int> left_slots_;    ///< their slots on the left wall
+  std::vector<Vec2> slot_points_;  ///< point of each wall slot [m]
+  bool wall_flux_ = false;         ///< q_walls_ is not all zero
   std::optional<wavemakers::Absorber> absorber_;  ///< damps phi in the absorbing zone
   std::vector<double> node_x_, phi_;
   Eigen::VectorXd phi_eigen_;
@@ -269,12 +270,12 @@ class HybridInterface {
   mutable DepthContinuation deep_;        // the dummies' change of velocity with depth
   std::vector<Vec2> group_v_, group_v_old_;
   double relaxation_time_ = 0.0;
-  double relaxation_length_ = 0.0;  ///< 0: the relaxation acts everywhere [m]
+  double relaxation_length_ = 0.0;      ///< 0: the relaxation acts everywhere [m]
   double relaxation_left_extra_ = 0.0;  ///< wave maker's footprint added to the left zone [m]
-  std::vector<double> group_relax_;  // per group particle: relaxation_weight at its x
-  bool slow_relaxation_ = false;     ///< interface.relaxation == "slow"
-  std::vector<double> slow_by_id_;   // running mean of each group particle's offset, by id [m]
-  std::vector<double> group_slow_;   // per group particle: slow_by_id_ at layout time [m]
+  std::vector<double> group_relax_;     // per group particle: relaxation_weight at its x
+  bool slow_relaxation_ = false;        ///< interface.relaxation == "slow"
+  std::vector<double> slow_by_id_;      // running mean of each group particle's offset, by id [m]
+  std::vector<double> group_slow_;      // per group particle: slow_by_id_ at layout time [m]
   bool relaxation_conserves_volume_ = true;  ///< interface.relaxation_volume == "conserved"
   double relax_mean_ = 0.0;  // mean of group_relax_ (z - rest) over the free row [m]
   bool damp_ = true;
