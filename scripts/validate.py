@@ -90,7 +90,10 @@ SETTINGS = {
         "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 4.0, "spacing": 0.01, "output_interval": 0.01},
         # five wavelengths of the T = 1 s wave between the plunger and the absorber
-        "long_channel": {"end": 16.0, "spacing": 0.01},
+        # the ramped train's front spreads as it travels: 5 m and 7.5 m from the plunger its
+        # height is complete only 3-4 periods after the group velocity's arrival (measured), so
+        # each gauge's window starts 4 periods after it
+        "long_channel": {"end": 16.0, "spacing": 0.01, "margin_periods": 4.0},
         "channel_options": {"end": 10.0, "spacing": 0.01,
                             # a second case (e.g. examples/channel_T0.7_h0.5.yaml) gets only
                             # the rows of CHANNEL_OPTIONS in second_rows
@@ -109,7 +112,7 @@ SETTINGS = {
         "damping": {"end": 2.5, "spacing": 0.025},
         "interface_depth": {"end": 7.0, "spacing": 0.025, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
-        "long_channel": {"end": 10.0, "spacing": 0.025},
+        "long_channel": {"end": 10.0, "spacing": 0.025, "margin_periods": 4.0},
         "channel_options": {"end": 7.0, "spacing": 0.025,
                             "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": [],
                             "repeat": False},
@@ -1352,8 +1355,12 @@ def validate_long_channel(r, figdir):
              f"`{case_file}`: the Table 1 wave (T = 1.0 s, h = 0.5 m, plunger A = 2.5 cm, d = "
              "0.15 m) in a 10.3 m tank whose last 2.3 m are the absorbing zone, gauges every 0.1 m "
              f"from 0.5 m to 8.0 m; l0 = {cfg['spacing']} m, {cfg['end']:g} s, 1 thread per run. "
-             "Each gauge's height is the sinusoid fitted over its window between the steady "
-             "train's arrival and the end of the run (scripts/waves.py); the height decay per "
+             "Each gauge's height is the sinusoid fitted over its window from the steady train's "
+             "arrival (end of the ramp + travel at the group velocity + "
+             f"{cfg['margin_periods']:g} periods: the train's front spreads as it travels, and 5 m "
+             "and 7.5 m from the plunger the height was complete only 3-4 periods after the group "
+             "velocity's arrival) to the end of the run, if that is at least two periods "
+             "(scripts/waves.py), so the far gauges of a short run drop out; the height decay per "
              "wavelength is 1 - H(x + L)/H(x) from a fit of log H along the gauges, over all of "
              "them (the five wavelengths) and over the first and the second half. Target (issue "
              "6): under 1 % per wavelength.", ""]
@@ -1371,7 +1378,7 @@ def validate_long_channel(r, figdir):
             lines.append(f"| {label} | - | - | - | - | - | - | failed: {msg} |")
             continue
         try:
-            res = waves.analyse_run(outdir)
+            res = waves.analyse_run(outdir, margin_periods=cfg["margin_periods"])
             g = res["gauges"]
             xs = np.array([q["x"] for q in g])
             hs = np.array([q["height"] for q in g])

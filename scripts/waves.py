@@ -304,13 +304,14 @@ def pressure_noise(outdir, x_range, z_range, t0, t1=None, box=0.1):
     return float(np.sqrt(np.mean(r ** 2))) if r.size else float("nan")
 
 
-def analyse_run(outdir):
+def analyse_run(outdir, margin_periods=1.0):
     with open(os.path.join(outdir, "case.yaml")) as f:
         case = yaml.safe_load(f)
     wm = case["wavemaker"]
     ch = case["geometry"]["channel"]
     return analyse(outdir, float(wm["period"]), float(ch["depth"]), float(ch["length"]),
-                   float(wm.get("ramp_periods", 2.0)), float(case.get("gravity", 9.81)))
+                   float(wm.get("ramp_periods", 2.0)), float(case.get("gravity", 9.81)),
+                   margin_periods)
 
 
 def main(argv):
