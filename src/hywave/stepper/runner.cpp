@@ -477,7 +477,7 @@ RunResult run_case(const Case& c, const RunOptions& options) {
       write_checkpoint();  // a run killed from here on can be restarted
     }
     while (sim.time() < t_end - eps) {
-      const double dt = std::min(sim.next_dt(), std::max(t_end - sim.time(), 1e-12));
+      const double dt = closing_step(sim.next_dt(), t_end - sim.time());
       const StepReport rep = sim.advance(dt);
       st.dt_sum += rep.dt;
       st.dt_min = st.dt_min > 0 ? std::min(st.dt_min, rep.dt) : rep.dt;
@@ -553,6 +553,14 @@ RunResult run_case(const Case& c, const RunOptions& options) {
   // summary; this one lets --restart with a later --end-time extend the run.
   write_checkpoint();
   return {true, msg, out / "summary.json", false, run_warnings(c, sim, st)};
+}
+
+double closing_step(double dt, double left) {
+  left = std::max(left, 1e-12);
+  // a remainder within rounding of one step is that step (t_end a multiple of dt)
+  if (left <= dt * (1.0 + 1e-6)) return left;
+  if (left < 2.0 * dt) return 0.5 * left;
+  return dt;
 }
 
 CaseEstimate estimate_case(const Case& c) {

@@ -76,6 +76,13 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
 /// at the same thread count: the checkpoint holds all state that outlives a step.
 RunResult run_case(const Case& c, const RunOptions& options);
 
+/// The step to take with `left` seconds to the end time and `dt` the step the stability limits
+/// allow: dt while two or more steps remain, then the remainder split evenly over the last two,
+/// so that the run closes on its end time without a sliver of a step. (A projection method's
+/// pressure scales as 1/dt: a last step of 1e-6 s put 181 kPa into the final frame of a 10 s
+/// channel run whose dt_max did not divide its end time.)
+double closing_step(double dt, double left);
+
 /// Warnings about a case that do not stop it (hywave check prints them, run_case puts them into
 /// summary.json's "warnings"): body edges on lattice rows, waves steeper than breaking or
 /// resolved by too few particles (wavemakers/wave_checks.hpp).

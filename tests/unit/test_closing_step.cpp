@@ -1,0 +1,52 @@
+// The time loop's last steps (stepper/runner.hpp, closing_step): the run lands on its end time
+// and no step is a sliver.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hywave/stepper/runner.hpp"
+
+namespace {
+
+struct Schedule {
+  double end = 0.0, smallest = 1e300;
+  int steps = 0;
+};
+
+Schedule march(double t_end, double dt) {
+  Schedule s;
+  double t = 0.0;
+  const double eps = 1e-9 * std::max(1.0, t_end);  // the runner's tolerance
+  while (t < t_end - eps) {
+    const double h = hywave::closing_step(dt, t_end - t);
+    s.smallest = std::min(s.smallest, h);
+    t += h;
+    ++s.steps;
+  }
+  s.end = t;
+  return s;
+}
+
+TEST(ClosingStep, EndTimeNotAMultipleOfTheStep) {
+  // 10 s at dt = 0.99e-3: 10101 steps and 0.01 ms left; the last two share 1.0 ms.
+  const Schedule s = march(10.0, 0.99e-3);
+  EXPECT_NEAR(s.end, 10.0, 1e-9);
+  EXPECT_GE(s.smallest, 0.5 * 0.99e-3);
+  EXPECT_EQ(s.steps, static_cast<int>(std::ceil(10.0 / 0.99e-3)));
+}
+
+TEST(ClosingStep, EndTimeAMultipleOfTheStepTakesEqualSteps) {
+  // Rounding leaves a hair more or less than one step at the end: still one step, not two.
+  const Schedule s = march(10.0, 1e-3);
+  EXPECT_NEAR(s.end, 10.0, 1e-9);
+  EXPECT_EQ(s.steps, 10000);
+  EXPECT_GT(s.smallest, 0.999e-3);
+}
+
+TEST(ClosingStep, Cases) {
+  EXPECT_DOUBLE_EQ(hywave::closing_step(1e-3, 5e-3), 1e-3);     // far from the end
+  EXPECT_DOUBLE_EQ(hywave::closing_step(1e-3, 1.5e-3), 0.75e-3); // split the rest in two
+  EXPECT_DOUBLE_EQ(hywave::closing_step(1e-3, 0.4e-3), 0.4e-3);  // the rest, in one
+}
+
+}  // namespace
