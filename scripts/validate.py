@@ -89,8 +89,8 @@ SETTINGS = {
         "damping": {"end": 4.0, "spacing": 0.01},
         "interface_depth": {"end": 10.0, "spacing": 0.01, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 4.0, "spacing": 0.01, "output_interval": 0.01},
-        # five wavelengths of the T = 1 s wave between the plunger and the absorber
-        # the ramped train's front spreads as it travels: 5 m and 7.5 m from the plunger its
+        # five wavelengths of the T = 1 s wave between the plunger and the absorber; the ramped
+        # train's front spreads as it travels: 5 m and 7.5 m from the plunger its
         # height is complete only 3-4 periods after the group velocity's arrival (measured), so
         # each gauge's window starts 4 periods after it
         "long_channel": {"end": 16.0, "spacing": 0.01, "margin_periods": 4.0},
@@ -119,8 +119,6 @@ SETTINGS = {
     },
 }
 
-# Issue 6's study of the options that damp (or pump) a wave, on the sloshing tank: each row is
-# examples/sloshing.yaml with these --set overrides (label, overrides).
 # The options on the hybrid channel (issue 6's table): label, --set overrides.
 CHANNEL_OPTIONS = [
     ("hybrid, defaults", {}),
@@ -141,6 +139,8 @@ LONG_CHANNEL_OPTIONS = [
 CHANNEL_REPEAT = ("dummy_velocity = potential, time.dt_max = 0.99e-3 (repeat)",
                   {"interface.dummy_velocity": "potential", "time.dt_max": 0.00099})
 
+# Issue 6's study of the options that damp (or pump) a wave, on the sloshing tank: each row is
+# examples/sloshing.yaml with these --set overrides (label, overrides).
 DAMPING_OPTIONS = [
     ("hybrid, defaults", {}),
     ("interface.relaxation = everywhere (the default before)", {"interface.relaxation": "everywhere"}),
@@ -329,6 +329,25 @@ def hydrostatic_metrics(outdir, s, t0, t1):
     res.append(("lost particles", f"{lost}", "= 0", lost == 0))
     return {"res": res, "rho": rho, "g": g, "pr": pr, "t": t, "win": win, "pdefs": pdefs,
             "depth": depth, "pmean": pmean, "a": a, "b": b, "slope_rel": slope_rel, "p_ref": p_ref}
+
+
+def run_jobs(r, jobs, run_args):
+    """Runs (or reuses) the jobs, r.args.jobs at a time: [(job, (outdir, summary, cmd)), ...] in
+    the jobs' order; run_args(job) gives Runner.run's (name, case_file, end, sets)."""
+    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
+        return list(pool.map(lambda j: (j, r.run(*run_args(j))), jobs))
+
+
+def run_failure(summ):
+    """Why a run's summary is not a completed run's, or None when it is."""
+    if summ is not None and summ.get("status") == "completed":
+        return None
+    return summ.get("message", "no summary") if summ else "no summary"
+
+
+def commands_lines(results):
+    """The report's line quoting the commands of run_jobs' results."""
+    return ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
 
 
 def validate_hydrostatic(r, figdir):
@@ -628,14 +647,13 @@ def validate_sloshing(r, figdir):
                 continue
             sets = dict(sets, spacing=l0)
             jobs.append((label, l0, channel_run_name(case_file, sets), sets))
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(j[2], case_file, cfg["end"], j[3])), jobs))
+    results = run_jobs(r, jobs, lambda j: (j[2], case_file, cfg["end"], j[3]))
     lines += ["| model | l0 [m] | particles | period [s] | error | result | mode amplitude at the end "
               "[mm] | wall time |", "|---|---:|---:|---:|---:|---|---:|---:|"]
     plots = []
     for (label, l0, name, sets), (outdir, summ, cmd) in results:
-        if summ is None or summ.get("status") != "completed":
-            msg = summ.get("message", "no summary") if summ else "no summary"
+        msg = run_failure(summ)
+        if msg is not None:
             lines.append(f"| {label} | {l0} | - | - | - | FAIL (run: {msg}) | - | - |")
             continue
         res = waves.standing_wave_run(outdir)
@@ -645,7 +663,7 @@ def validate_sloshing(r, figdir):
                      f"{100 * res['period_error']:+.2f}% | {pf(ok)} (< {100 * SLOSH_PERIOD_TOL:.0f}%) "
                      f"| {1e3 * amp_end:.1f} | {fmt_s(summ['wall_time_s'])} |")
         plots.append((f"{label}, l0 = {l0} m", res))
-    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    lines += commands_lines(results)
     try:
         fig, ax = plt.subplots(figsize=(8, 3.5))
         for lab, res in plots:
@@ -707,8 +725,7 @@ def validate_channel(r, figdir):
     if cfg["pure_mps"]:
         jobs.append(("channel_T1.0_h0.5_pure_mps", "examples/channel_T1.0_h0.5.yaml", cfg["end"],
                      {"spacing": cfg["spacing"], "hybrid": "false"}))
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(*j)), jobs))
+    results = run_jobs(r, jobs, lambda j: j)
 
     rows, analysed = [], {}
     for (name, case_file, end, sets), (outdir, s, cmd) in results:
@@ -1149,14 +1166,13 @@ def validate_damping(r, figdir):
     for label, sets in DAMPING_OPTIONS:
         sets = dict(sets, spacing=cfg["spacing"])
         jobs.append((label, "damping_" + channel_run_name(case_file, sets), sets))
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(j[1], case_file, cfg["end"], j[2])), jobs))
+    results = run_jobs(r, jobs, lambda j: (j[1], case_file, cfg["end"], j[2]))
     lines += ["| option | period error | sigma [1/s] | amplitude loss per period | pressure noise "
               "[rho g a] | us per particle-step | status |", "|---|---:|---:|---:|---:|---:|---|"]
     series = []
     for (label, name, sets), (outdir, summ, cmd) in results:
-        if summ is None or summ.get("status") != "completed":
-            msg = summ.get("message", "no summary") if summ else "no summary"
+        msg = run_failure(summ)
+        if msg is not None:
             lines.append(f"| {label} | - | - | - | - | - | failed: {msg} |")
             continue
         m = damping_metrics(outdir)
@@ -1164,7 +1180,7 @@ def validate_damping(r, figdir):
                      f"{100 * m['loss_per_period']:+.2f} % | {m['noise']:.3f} | "
                      f"{summ.get('us_per_particle_step', float('nan')):.2f} | completed |")
         series.append((label, m["standing"]))
-    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    lines += commands_lines(results)
     try:
         fig, ax = plt.subplots(figsize=(9, 4))
         for lab, res in series[:8]:
@@ -1204,8 +1220,7 @@ def validate_interface_depth(r):
         jobs.append((d, name, sets))
     if r.mode != "quick":
         jobs.append((0.5, "channel_T1.0_h0.5_pure_mps", {"spacing": cfg["spacing"], "hybrid": "false"}))
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(j[1], case_file, cfg["end"], j[2])), jobs))
+    results = run_jobs(r, jobs, lambda j: (j[1], case_file, cfg["end"], j[2]))
     lines += ["| d [m] | lower region's kinetic-energy share | particles | wall time | wavelength error | "
               "height decay per wavelength | mean H [mm] | status |",
               "|---:|---:|---:|---:|---:|---:|---:|---|"]
@@ -1214,8 +1229,8 @@ def validate_interface_depth(r):
         k = waves.dispersion(float(hywave_io.read_case_value(outdir, "wavemaker.period", 1.0)),
                              h)["k"]
         share = math.sinh(2 * k * (h - d)) / math.sinh(2 * k * h)
-        if summ is None or summ.get("status") != "completed":
-            msg = summ.get("message", "no summary") if summ else "no summary"
+        msg = run_failure(summ)
+        if msg is not None:
             lines.append(f"| {d:g} | {share:.3f} | - | - | - | - | - | failed: {msg} |")
             continue
         try:
@@ -1231,7 +1246,7 @@ def validate_interface_depth(r):
                      f"{fmt_s(summ['wall_time_s'])} | {100 * res['wavelength_error']:+.2f} % | "
                      f"{100 * res.get('height_decay_per_wavelength', float('nan')):.2f} % | "
                      f"{1e3 * res.get('mean_height', float('nan')):.1f} | completed |")
-    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    lines += commands_lines(results)
     return lines
 
 
@@ -1249,8 +1264,7 @@ def validate_interface(r):
                                    "time.output_interval": cfg["output_interval"]}),
             ("channel T1.0 h0.5", channel_run_name(channel_case, {}), channel_case, ch["end"],
              {"spacing": ch["spacing"]})]
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(j[1], j[2], j[3], j[4])), jobs))
+    results = run_jobs(r, jobs, lambda j: (j[1], j[2], j[3], j[4]))
     lines = ["## Across the interface: the fluid above the row against the lower region", "",
              "In potential flow the velocity is continuous across z = -d: the fluid just above the "
              "interface row should oscillate in phase with the row's horizontal velocity u (the "
@@ -1270,8 +1284,8 @@ def validate_interface(r):
              "lost in the exchange [W/m] | lower region's peak energy [J/m] | status |",
              "|---|---:|---:|---:|---:|---:|---|"]
     for (label, name, case_file, end, sets), (outdir, summ, cmd) in results:
-        if summ is None or summ.get("status") != "completed":
-            msg = summ.get("message", "no summary") if summ else "no summary"
+        msg = run_failure(summ)
+        if msg is not None:
             lines.append(f"| {label} | - | - | - | - | - | failed: {msg} |")
             continue
         try:
@@ -1288,7 +1302,7 @@ def validate_interface(r):
         sent = float(np.mean([b[0] for b in res["budget"]]))
         lines.append(f"| {label} | {lags} | {ratios} | {sent:+.4f} | {res['mean_loss']:+.4f} | "
                      f"{res['e_lower_max']:.4f} | completed |")
-    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    lines += commands_lines(results)
     return lines
 
 
@@ -1319,15 +1333,14 @@ def validate_channel_options(r):
         for label, sets in opts:
             sets = dict(sets, spacing=cfg["spacing"])
             jobs.append((case_file, label, "options_" + channel_run_name(case_file, sets), sets))
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(j[2], j[0], cfg["end"], j[3])), jobs))
+    results = run_jobs(r, jobs, lambda j: (j[2], j[0], cfg["end"], j[3]))
     lines += ["| case | option | wavelength error | height decay per wavelength | mean H [mm] | "
               "pressure noise [rho g H/2] | us per particle-step | status |",
               "|---|---|---:|---:|---:|---:|---:|---|"]
     for (case_file, label, name, sets), (outdir, summ, cmd) in results:
         case = os.path.basename(case_file).replace(".yaml", "")
-        if summ is None or summ.get("status") != "completed":
-            msg = summ.get("message", "no summary") if summ else "no summary"
+        msg = run_failure(summ)
+        if msg is not None:
             lines.append(f"| {case} | {label} | - | - | - | - | - | failed: {msg} |")
             continue
         try:
@@ -1342,7 +1355,7 @@ def validate_channel_options(r):
                      f"{100 * res.get('height_decay_per_wavelength', float('nan')):+.2f} % | "
                      f"{1e3 * res['mean_height']:.1f} | {rel:.3f} | "
                      f"{summ.get('us_per_particle_step', float('nan')):.2f} | completed |")
-    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    lines += commands_lines(results)
     return lines
 
 
@@ -1366,15 +1379,14 @@ def validate_long_channel(r, figdir):
              "6): under 1 % per wavelength.", ""]
     jobs = [(label, "long_" + channel_run_name(case_file, dict(sets, spacing=cfg["spacing"])),
              dict(sets, spacing=cfg["spacing"])) for label, sets in LONG_CHANNEL_OPTIONS]
-    with ThreadPoolExecutor(max_workers=max(1, r.args.jobs)) as pool:
-        results = list(pool.map(lambda j: (j, r.run(j[1], case_file, cfg["end"], j[2])), jobs))
+    results = run_jobs(r, jobs, lambda j: (j[1], case_file, cfg["end"], j[2]))
     lines += ["| option | gauges | wavelength error | height decay per wavelength, all / first / "
               "second half | H at the first / last gauge [mm] | target | wall time | status |",
               "|---|---:|---:|---:|---:|---|---:|---|"]
     series = []
     for (label, name, sets), (outdir, summ, cmd) in results:
-        if summ is None or summ.get("status") != "completed":
-            msg = summ.get("message", "no summary") if summ else "no summary"
+        msg = run_failure(summ)
+        if msg is not None:
             lines.append(f"| {label} | - | - | - | - | - | - | failed: {msg} |")
             continue
         try:
@@ -1383,12 +1395,10 @@ def validate_long_channel(r, figdir):
             xs = np.array([q["x"] for q in g])
             hs = np.array([q["height"] for q in g])
             L = res["theory"]["wavelength"]
-
-            def decay(sel):
-                slope, _ = np.polyfit(xs[sel], np.log(hs[sel]), 1)
-                return 1 - math.exp(slope * L)
             mid = 0.5 * (xs.min() + xs.max())
-            d_all, d1, d2 = decay(xs > -1), decay(xs <= mid), decay(xs >= mid)
+            d_all = res["height_decay_per_wavelength"]
+            d1 = waves.height_decay(xs[xs <= mid], hs[xs <= mid], L)
+            d2 = waves.height_decay(xs[xs >= mid], hs[xs >= mid], L)
         except Exception as e:  # noqa: BLE001 - reported in the table
             lines.append(f"| {label} | - | - | - | - | - | - | analysis: {e} |")
             continue
@@ -1398,7 +1408,7 @@ def validate_long_channel(r, figdir):
                      f"{100 * d1:+.2f} % / {100 * d2:+.2f} % | {1e3 * hs[0]:.1f} / {1e3 * hs[-1]:.1f} | "
                      f"{ok} | {fmt_s(summ['wall_time_s'])} | completed |")
         series.append((label, xs, hs))
-    lines += ["", "Commands: `" + "`, `".join(" ".join(c) for (_, (_, _, c)) in results) + "`", ""]
+    lines += commands_lines(results)
     if series:
         try:
             fig, ax = plt.subplots(figsize=(9, 3.5))

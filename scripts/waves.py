@@ -188,6 +188,13 @@ def gauge_columns(probes):
     return sorted(cols)
 
 
+def height_decay(xs, hs, wavelength):
+    """1 - H(x + L)/H(x) from a least-squares fit of log H along the gauges at xs [m] (heights
+    hs > 0), per wavelength L [m]: the height lost per wavelength (negative: the wave grows)."""
+    slope, _ = np.polyfit(xs, np.log(hs), 1)
+    return float(1 - math.exp(slope * wavelength))
+
+
 def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=1.0):
     pr = hywave_io.read_probes(outdir)
     t = pr["t"]
@@ -223,8 +230,7 @@ def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=
         hs = np.array([r["height"] for r in rows])
         result["mean_height"] = float(hs.mean())
         if np.all(hs > 0):
-            slope, _ = np.polyfit(xs, np.log(hs), 1)
-            result["height_decay_per_wavelength"] = float(1 - math.exp(slope * theory["wavelength"]))
+            result["height_decay_per_wavelength"] = height_decay(xs, hs, theory["wavelength"])
             # Nonlinear share of the wavelength: third-order Stokes at the mean measured height.
             lam3 = stokes3_wavelength(period, depth, float(hs.mean()), g)
             result["stokes3_wavelength"] = lam3

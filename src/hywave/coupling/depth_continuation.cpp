@@ -5,18 +5,6 @@
 namespace hywave::coupling {
 namespace {
 
-/// Index i continued across the ends of 0..n-1 by reflection about the end nodes (period
-/// 2(n - 1)); `sign` becomes -1 where an odd continuation changes the value's sign.
-int reflected(int i, int n, bool odd, double& sign) {
-  sign = 1.0;
-  if (n == 1) return 0;
-  const int period = 2 * (n - 1);
-  i = ((i % period) + period) % period;
-  if (i < n) return i;
-  if (odd) sign = -1.0;
-  return period - i;
-}
-
 /// W B D: the derivative stencil `d` (offsets -1, 0, 1) on a component of parity `odd_in`, then
 /// the low-pass `bin` with the parity `odd_out` of the component the term changes, rows scaled
 /// by `weight`.
@@ -31,12 +19,12 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> assemble(int n, const double (&d)[3
     if (wk == 0.0) continue;
     for (int j = -hb; j <= hb; ++j) {
       double s1 = 1.0;
-      const int m = reflected(k + j, n, odd_out, s1);
+      const int m = reflected_index(k + j, n, odd_out, s1);
       const double b = wk * s1 * bin[static_cast<std::size_t>(j + hb)];
       for (int i = -1; i <= 1; ++i) {
         if (d[i + 1] == 0.0) continue;
         double s2 = 1.0;
-        const int e = reflected(m + i, n, odd_in, s2);
+        const int e = reflected_index(m + i, n, odd_in, s2);
         entries.emplace_back(k, e, b * s2 * d[i + 1]);
       }
     }

@@ -30,6 +30,19 @@
 
 namespace hywave::coupling {
 
+/// Index i of nodes 0..n-1 continued across the ends by reflection about the end nodes (period
+/// 2(n - 1)), as the interface's filters continue data across the end walls; `sign` becomes -1
+/// where an odd continuation changes the value's sign.
+inline int reflected_index(int i, int n, bool odd, double& sign) {
+  sign = 1.0;
+  if (n == 1) return 0;
+  const int period = 2 * (n - 1);
+  i = ((i % period) + period) % period;
+  if (i < n) return i;
+  if (odd) sign = -1.0;
+  return period - i;
+}
+
 class DepthContinuation {
  public:
   DepthContinuation() = default;
@@ -40,8 +53,8 @@ class DepthContinuation {
 
   bool empty() const { return nodes_ == 0; }
 
-  /// The x-derivative terms for the row's nodal (u, w); once per velocity field, then `at` gives
-  /// the change at any depth.
+  /// The x-derivative terms for the row's nodal (u, w); once per velocity field, then du and dw
+  /// give the change at any depth.
   void prepare(const Eigen::VectorXd& u, const Eigen::VectorXd& w);
   /// The change (du, dw) of the velocity from the row to depth a [m] below it at node k
   /// (after prepare).

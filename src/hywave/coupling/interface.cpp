@@ -29,11 +29,8 @@ constexpr int kDummyLowpass = 31;
 /// The interface meets the end walls, where the flow has no normal velocity: data are continued
 /// evenly across them (index -j is index j), so the filters keep their full window at the ends.
 double mirrored(std::span<const double> in, int i) {
-  const int n = static_cast<int>(in.size());
-  if (n == 1) return in[0];
-  const int period = 2 * (n - 1);
-  i = ((i % period) + period) % period;
-  return in[i < n ? i : period - i];
+  double sign = 1.0;
+  return in[static_cast<std::size_t>(reflected_index(i, static_cast<int>(in.size()), false, sign))];
 }
 
 void running_average(std::span<const double> in, int width, std::span<double> out) {

@@ -277,7 +277,7 @@ class HybridInterface {
   std::vector<double> slow_by_id_;      // running mean of each group particle's offset, by id [m]
   std::vector<double> group_slow_;      // per group particle: slow_by_id_ at layout time [m]
   bool relaxation_conserves_volume_ = true;  ///< interface.relaxation_volume == "conserved"
-  double relax_mean_ = 0.0;  // mean of group_relax_ (z - rest) over the free row [m]
+  double relax_mean_ = 0.0;  // mean of relaxation_offset over the free row [m]
   bool damp_ = true;
   bool quadratic_ = true;         ///< interface.bernoulli == "quadratic"
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time

@@ -79,7 +79,7 @@ RunResult run_case(const Case& c, const RunOptions& options);
 /// The step to take with `left` seconds to the end time and `dt` the step the stability limits
 /// allow: dt while two or more steps remain, then the remainder split evenly over the last two,
 /// so that the run closes on its end time without a sliver of a step. (A projection method's
-/// pressure scales as 1/dt: a last step of 1e-6 s put 181 kPa into the final frame of a 10 s
+/// pressure scales as 1/dt: a last step of 1e-5 s put 181 kPa into the final frame of a 10 s
 /// channel run whose dt_max did not divide its end time.)
 double closing_step(double dt, double left);
 
