@@ -85,7 +85,11 @@ SETTINGS = {
 
 # perf symbols -> the phase of a step they belong to (first match wins; hypre is the AMG solve).
 PROFILE_PHASES = [
-    ("PPE solve: AMG V-cycle and set-up (hypre)", ("hypre_", "HYPRE_")),
+    ("PPE solve: AMG set-up (hypre) and copying its hierarchy out", ("hypre_", "HYPRE_",
+                                                                     "diagonal_block", "transpose",
+                                                                     "VCycle::build")),
+    ("PPE solve: AMG V-cycle (multigrid_cycle.cpp)",
+     ("forward_sweep", "backward_sweep", "VCycle::", "pressure::(anonymous namespace)::multiply")),
     ("PPE solve: Krylov (matrix-vector products, vector updates)",
      ("CsrMatrix::multiply", "Cg::solve", "Bicgstab::solve", "Jacobi::", "HypreAmg::", "par::sum")),
     ("PPE assembly", ("assemble_ppe",)),
@@ -610,8 +614,9 @@ def profile_section(prof, micro, quick):
     out += ["", "The AMG V-cycle (Gauss-Seidel sweeps, matrix products on each level) streams the "
             "same matrix entries as the product and so is bound by the same bandwidth; the set-up "
             "(coarsening, Galerkin products) is integer- and allocation-heavy rather than "
-            "bandwidth-bound. Debian's hypre has no OpenMP, so these run on one thread at any "
-            "--threads.", ""]
+            "bandwidth-bound. Debian's hypre has no OpenMP, so the set-up runs on one thread at any "
+            "--threads; the V-cycle is hywave's own, threaded (src/hywave/pressure/"
+            "multigrid_cycle.cpp).", ""]
     return out
 
 

@@ -1,9 +1,15 @@
-// Algebraic multigrid preconditioner: one V-cycle of hypre's BoomerAMG (Henson & Yang 2002,
-// "BoomerAMG: a parallel algebraic multigrid solver and preconditioner", Appl. Numer. Math. 41)
-// on the sparse PPE matrix. hypre works on MPI communicators; a run of hywave is one process, so
-// MPI is started as a singleton (no mpirun needed) the first time an AMG preconditioner is made,
-// and every hypre object lives on MPI_COMM_SELF. Debian's hypre is built without OpenMP: the
-// V-cycle runs on one thread whatever --threads says (the Krylov vectors around it do not).
+// Algebraic multigrid preconditioner: one V-cycle on the hierarchy that hypre's BoomerAMG
+// (Henson & Yang 2002, "BoomerAMG: a parallel algebraic multigrid solver and preconditioner",
+// Appl. Numer. Math. 41) sets up from the sparse PPE matrix. hypre works on MPI communicators; a
+// run of hywave is one process, so MPI is started as a singleton (no mpirun needed) the first
+// time an AMG preconditioner is made, and every hypre object lives on MPI_COMM_SELF.
+//
+// Debian's hypre is built without OpenMP, so its own V-cycle would run on one thread whatever
+// --threads says. hywave therefore copies the hierarchy (the level matrices and interpolations)
+// out of hypre after each set-up, frees hypre's objects, and runs the cycle itself with OpenMP
+// (multigrid_cycle.hpp): the same smoother (one forward Gauss-Seidel sweep down, one backward up,
+// hypre's relaxation types 3 and 4) and coarsest-level direct solve, so with one thread it is the
+// cycle hypre would apply, up to rounding. The set-up stays on one thread.
 //
 // The set-up (coarsening, interpolation, Galerkin products) costs about as much as the solve. The
 // PPE matrix changes little from one step to the next, so the hierarchy of one step serves as the
@@ -23,11 +29,13 @@
 
 #include "hywave/io/checkpoint.hpp"
 #include "hywave/pressure/csr_matrix.hpp"
+#include "hywave/pressure/multigrid_cycle.hpp"
 #include "hywave/pressure/preconditioner.hpp"
 
 #ifdef HYWAVE_HAVE_HYPRE
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_ls.h>  // the set-up's hierarchy (hypre_ParAMGData), read once per set-up
 #include <mpi.h>
 #endif
 
@@ -87,7 +95,7 @@ class HypreAmg final : public Preconditioner {
     if (solves_since_setup_ == 1) baseline_applies_ = applies_;
     const bool slow = solves_since_setup_ > 1 && applies_ > 3 * baseline_applies_ / 2 + 2;
     applies_ = 0;
-    if (amg_ && solves_since_setup_ < reuse_ && !slow && match_rows(op)) {
+    if (!cycle_.empty() && solves_since_setup_ < reuse_ && !slow && match_rows(op)) {
       ++solves_since_setup_;
       return;
     }
@@ -236,15 +244,41 @@ class HypreAmg final : public Preconditioner {
       HYPRE_ClearAllErrors();
       throw std::runtime_error("hypre BoomerAMG set-up failed on the pressure matrix");
     }
+    // The cycle itself runs in hywave (multigrid_cycle.hpp): copy the hierarchy out of hypre's
+    // set-up and free hypre's objects. One process: every matrix lives in its diagonal block.
+    auto* data = reinterpret_cast<hypre_ParAMGData*>(amg_);
+    const int levels = hypre_ParAMGDataNumLevels(data);
+    std::vector<CsrMatrix> a_levels, p_levels;
+    for (int l = 0; l < levels; ++l) {
+      a_levels.push_back(diagonal_block(hypre_ParAMGDataAArray(data)[l]));
+      if (l + 1 < levels) p_levels.push_back(diagonal_block(hypre_ParAMGDataPArray(data)[l]));
+    }
+    release();
+    n_ = static_cast<HYPRE_Int>(a.rows);
+    cycle_.build(std::move(a_levels), std::move(p_levels));
+  }
+
+  /// The diagonal block of a ParCSR matrix of this process (the whole matrix: one process).
+  static CsrMatrix diagonal_block(hypre_ParCSRMatrix* m) {
+    if (hypre_CSRMatrixNumCols(hypre_ParCSRMatrixOffd(m)) != 0)
+      throw std::runtime_error("hypre's AMG hierarchy has off-process columns in a one-process run");
+    const hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(m);
+    const HYPRE_Int rows = hypre_CSRMatrixNumRows(d);
+    const HYPRE_Int* ri = hypre_CSRMatrixI(d);
+    const HYPRE_Int* cj = hypre_CSRMatrixJ(d);
+    const HYPRE_Real* v = hypre_CSRMatrixData(d);
+    CsrMatrix c;
+    c.rows = static_cast<std::size_t>(rows);
+    c.row_start.assign(ri, ri + rows + 1);
+    const HYPRE_Int nnz = ri[rows];
+    c.col.assign(cj, cj + nnz);
+    c.val.assign(v, v + nnz);
+    return c;
   }
 
   /// z = one V-cycle applied to r (both of the hierarchy's size n_).
   void v_cycle(const double* r, double* z) {
-    HYPRE_IJVectorSetValues(ij_b_, n_, rows_.data(), r);
-    HYPRE_ParVectorSetConstantValues(par_x_, 0.0);  // the cycle starts from zero
-    HYPRE_BoomerAMGSolve(amg_, par_a_, par_b_, par_x_);
-    HYPRE_ClearAllErrors();  // "not converged" after the single cycle is expected
-    HYPRE_IJVectorGetValues(ij_x_, n_, rows_.data(), z);
+    cycle_.apply(std::span<const double>(r, std::size_t(n_)), std::span<double>(z, std::size_t(n_)));
   }
 
   void make_vector(HYPRE_IJVector& ij, HYPRE_ParVector& par) {
@@ -260,6 +294,7 @@ class HypreAmg final : public Preconditioner {
     if (ij_b_) HYPRE_IJVectorDestroy(ij_b_), ij_b_ = nullptr;
     if (ij_x_) HYPRE_IJVectorDestroy(ij_x_), ij_x_ = nullptr;
     n_ = 0;
+    cycle_.clear();
   }
 
   int reuse_;  ///< solves one hierarchy serves at most
@@ -276,6 +311,7 @@ class HypreAmg final : public Preconditioner {
   HYPRE_Solver amg_ = nullptr;
   std::vector<HYPRE_Int> ncols_, offd_;
   std::vector<HYPRE_BigInt> rows_, cols_;
+  VCycle cycle_;                          ///< the hierarchy of the last set-up
   CsrMatrix setup_a_;                     ///< the matrix of the last set-up
   std::vector<std::int64_t> setup_keys_;  ///< and its row keys
 };

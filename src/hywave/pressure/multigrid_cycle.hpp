@@ -1,0 +1,59 @@
+// A symmetric multigrid V-cycle on a given hierarchy of sparse matrices, run by hywave's own
+// OpenMP loops. The hierarchy (coarse matrices and interpolations) comes from an algebraic
+// multigrid set-up, hypre's BoomerAMG in amg_preconditioner.cpp; applying it here instead of in
+// hypre lets the cycle use every thread (Debian's hypre runs on one) and skips hypre's vector
+// copies.
+//
+// The cycle (Briggs, Henson & McCormick 2000, "A Multigrid Tutorial", ch. 3; Ruge & Stueben 1987
+// for the algebraic setting) on level l with right-hand side b and zero initial guess:
+//   x = S_l b                           one forward Gauss-Seidel sweep
+//   b_{l+1} = P_l^T (b - A_l x)         restriction of the residual
+//   x += P_l cycle(l + 1, b_{l+1})      coarse-grid correction
+//   x += S_l^T (b - A_l x)              one backward Gauss-Seidel sweep
+// and an exact (dense LU) solve on the coarsest level. The backward sweep is the adjoint of the
+// forward one, so the cycle is a symmetric positive definite map for an SPD A, as conjugate
+// gradients need.
+//
+// With T threads the rows of a level are split into T fixed contiguous blocks; each thread
+// sweeps its own block Gauss-Seidel-wise and uses the values from before the sweep for columns in
+// other blocks ("hybrid" Gauss-Seidel, as hypre's relaxation type 3 is with OpenMP). The blocks
+// depend only on the thread count, so the result is reproducible for a given thread count; with
+// one thread it is plain Gauss-Seidel.
+#pragma once
+#include <Eigen/Dense>
+#include <span>
+#include <vector>
+
+#include "hywave/pressure/csr_matrix.hpp"
+
+namespace hywave::pressure {
+
+/// B = A^T for a matrix of `cols` columns.
+CsrMatrix transpose(const CsrMatrix& a, std::size_t cols);
+
+class VCycle {
+ public:
+  /// a: A_0 (finest) ... A_{L-1} (coarsest), each square; p: P_0 ... P_{L-2}, where P_l has the
+  /// rows of A_l and the columns of A_{l+1}. Throws std::invalid_argument when the sizes do not
+  /// fit or the coarsest matrix is singular.
+  void build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p);
+  /// x = M^-1 b, with b and x of size rows().
+  void apply(std::span<const double> b, std::span<double> x);
+  std::size_t rows() const { return levels_.empty() ? 0 : levels_[0].a.rows; }
+  int num_levels() const { return static_cast<int>(levels_.size()); }
+  bool empty() const { return levels_.empty(); }
+  void clear() { levels_.clear(); }
+
+ private:
+  struct Level {
+    CsrMatrix a, p, r;           ///< A_l; P_l and R_l = P_l^T (empty on the coarsest level)
+    std::vector<double> inv_d;   ///< 1 / diag(A_l), 0 where the diagonal is zero
+    std::vector<double> b, x, t; ///< right-hand side, solution, work vector
+  };
+  void cycle(std::size_t l);
+  std::vector<Level> levels_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> coarse_;
+  Eigen::VectorXd coarse_rhs_;
+};
+
+}  // namespace hywave::pressure

@@ -1,0 +1,210 @@
+// The multigrid V-cycle that applies an AMG hierarchy (pressure/multigrid_cycle.hpp), on a
+// geometric hierarchy built here: the 1D Dirichlet Laplacian, linear interpolation, Galerkin
+// coarse operators A_{l+1} = P^T A_l P.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "hywave/pressure/linear_operator.hpp"
+#include "hywave/pressure/multigrid_cycle.hpp"
+#include "hywave/pressure/preconditioner.hpp"
+#include "hywave/pressure/solver.hpp"
+
+using namespace hywave;
+using pressure::CsrMatrix;
+
+namespace {
+
+CsrMatrix from_dense(const std::vector<std::vector<double>>& d) {
+  CsrMatrix m;
+  m.rows = d.size();
+  m.row_start.push_back(0);
+  for (const auto& row : d) {
+    for (std::size_t j = 0; j < row.size(); ++j)
+      if (row[j] != 0.0) m.col.push_back(std::uint32_t(j)), m.val.push_back(row[j]);
+    m.row_start.push_back(std::uint32_t(m.col.size()));
+  }
+  return m;
+}
+
+/// n x n tridiagonal (-1, 2, -1): the 1D Laplacian with Dirichlet ends.
+CsrMatrix laplacian(std::size_t n) {
+  CsrMatrix a;
+  a.rows = n;
+  a.row_start.push_back(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) a.col.push_back(std::uint32_t(i - 1)), a.val.push_back(-1.0);
+    a.col.push_back(std::uint32_t(i)), a.val.push_back(2.0);
+    if (i + 1 < n) a.col.push_back(std::uint32_t(i + 1)), a.val.push_back(-1.0);
+    a.row_start.push_back(std::uint32_t(a.col.size()));
+  }
+  return a;
+}
+
+/// Linear interpolation from the (n - 1) / 2 odd points of an n-point grid (n odd).
+CsrMatrix interpolation(std::size_t n) {
+  CsrMatrix p;
+  p.rows = n;
+  p.row_start.push_back(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % 2 == 1) {
+      p.col.push_back(std::uint32_t(i / 2)), p.val.push_back(1.0);
+    } else {
+      if (i > 0) p.col.push_back(std::uint32_t(i / 2 - 1)), p.val.push_back(0.5);
+      if (i + 1 < n) p.col.push_back(std::uint32_t(i / 2)), p.val.push_back(0.5);
+    }
+    p.row_start.push_back(std::uint32_t(p.col.size()));
+  }
+  return p;
+}
+
+/// C = P^T A P by sparse products (row-wise accumulation).
+CsrMatrix galerkin(const CsrMatrix& a, const CsrMatrix& p, std::size_t nc) {
+  const CsrMatrix pt = pressure::transpose(p, nc);
+  std::vector<double> acc(a.rows, 0.0), acc2(nc, 0.0);
+  CsrMatrix c;
+  c.rows = nc;
+  c.row_start.push_back(0);
+  for (std::size_t r = 0; r < nc; ++r) {
+    std::fill(acc.begin(), acc.end(), 0.0);
+    for (std::uint32_t k = pt.row_start[r]; k < pt.row_start[r + 1]; ++k)  // row r of P^T A
+      for (std::uint32_t q = a.row_start[pt.col[k]]; q < a.row_start[pt.col[k] + 1]; ++q)
+        acc[a.col[q]] += pt.val[k] * a.val[q];
+    std::fill(acc2.begin(), acc2.end(), 0.0);
+    for (std::size_t i = 0; i < a.rows; ++i)
+      if (acc[i] != 0.0)
+        for (std::uint32_t q = p.row_start[i]; q < p.row_start[i + 1]; ++q)
+          acc2[p.col[q]] += acc[i] * p.val[q];
+    for (std::size_t j = 0; j < nc; ++j)
+      if (std::abs(acc2[j]) > 1e-14) c.col.push_back(std::uint32_t(j)), c.val.push_back(acc2[j]);
+    c.row_start.push_back(std::uint32_t(c.col.size()));
+  }
+  return c;
+}
+
+/// Levels of the 1D Laplacian on n = 2^k - 1 points down to `coarsest` points.
+pressure::VCycle geometric_cycle(std::size_t n, std::size_t coarsest) {
+  std::vector<CsrMatrix> a{laplacian(n)}, p;
+  while (a.back().rows > coarsest) {
+    const std::size_t nf = a.back().rows, nc = (nf - 1) / 2;
+    p.push_back(interpolation(nf));
+    a.push_back(galerkin(a[a.size() - 1], p.back(), nc));
+  }
+  pressure::VCycle v;
+  v.build(std::move(a), std::move(p));
+  return v;
+}
+
+/// A fixed V-cycle as a preconditioner of the library's conjugate gradients.
+class CyclePreconditioner final : public pressure::Preconditioner {
+ public:
+  explicit CyclePreconditioner(pressure::VCycle v) : v_(std::move(v)) {}
+  void setup(const pressure::LinearOperator&) override {}
+  void apply(std::span<const double> r, std::span<double> z) override { v_.apply(r, z); }
+  std::string name() const override { return "vcycle"; }
+  void save_state(io::CheckpointWriter&) const override {}
+  void load_state(io::CheckpointReader&) override {}
+
+ private:
+  pressure::VCycle v_;
+};
+
+std::vector<double> random_vector(std::size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> v(n);
+  for (double& x : v) x = u(g);
+  return v;
+}
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+class ThreadCount {
+ public:
+  explicit ThreadCount(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }
+  ~ThreadCount() { omp_set_num_threads(saved_); }
+
+ private:
+  int saved_;
+};
+
+}  // namespace
+
+TEST(MultigridCycle, TransposeSwapsRowsAndColumns) {
+  const CsrMatrix m = from_dense({{1, 0, 2}, {0, 3, 0}});
+  const CsrMatrix t = pressure::transpose(m, 3);
+  const CsrMatrix expected = from_dense({{1, 0}, {0, 3}, {2, 0}});
+  EXPECT_EQ(t.rows, 3u);
+  EXPECT_EQ(t.row_start, expected.row_start);
+  EXPECT_EQ(t.col, expected.col);
+  EXPECT_EQ(t.val, expected.val);
+}
+
+TEST(MultigridCycle, OneLevelIsAnExactSolve) {
+  const CsrMatrix a = from_dense({{4, -1, 0}, {-1, 4, -1}, {0, -1, 3}});
+  pressure::VCycle v;
+  v.build({a}, {});
+  const std::vector<double> b{1.0, 2.0, 3.0};
+  std::vector<double> x(3), ax(3);
+  v.apply(b, x);
+  a.multiply(x, ax);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ax[i], b[i], 1e-13);
+}
+
+TEST(MultigridCycle, TheCycleIsSymmetricWithOneAndTwoThreads) {
+  // CG needs M^-1 symmetric: u . M^-1 v = v . M^-1 u. The hybrid sweeps of two threads keep it
+  // so only if the backward sweep is the exact adjoint of the forward one (same blocks).
+  const std::size_t n = (1u << 13) - 1;  // 8191 rows: two threads sweep the finest level
+  for (int threads : {1, 2}) {
+    ThreadCount tc(threads);
+    pressure::VCycle v = geometric_cycle(n, 7);
+    ASSERT_GE(v.num_levels(), 9);
+    const auto u = random_vector(n, 1), w = random_vector(n, 2);
+    std::vector<double> mu(n), mw(n);
+    v.apply(u, mu);
+    v.apply(w, mw);
+    const double a = dot(w, mu), b = dot(u, mw);
+    EXPECT_NEAR(a, b, 1e-11 * std::abs(a)) << threads << " thread(s)";
+    EXPECT_GT(dot(u, mu), 0.0);
+  }
+}
+
+TEST(MultigridCycle, OneCyclePerIterationKeepsCgShortAndGivesTheSolution) {
+  // On the 1D Laplacian Jacobi-CG needs about n iterations; a V-cycle with linear interpolation
+  // and Galerkin coarse operators a handful, independent of n, with one thread or two.
+  for (std::size_t n : {std::size_t(1023), std::size_t(8191)}) {
+    for (int threads : {1, 2}) {
+      ThreadCount tc(threads);
+      const CsrMatrix a = laplacian(n);
+      const pressure::CsrOperator op(a);
+      auto cg = pressure::make_cg(1e-10, 5000,
+                                  std::make_unique<CyclePreconditioner>(geometric_cycle(n, 7)));
+      std::vector<double> x(n, 0.0), b(n);
+      const double h = 1.0 / double(n + 1);
+      for (std::size_t i = 0; i < n; ++i) b[i] = h * h * std::sin(3.0 * M_PI * h * double(i + 1));
+      const auto info = cg->solve(op, b, x);
+      ASSERT_TRUE(info.converged);
+      EXPECT_LE(info.iterations, 12) << "n = " << n << ", " << threads << " thread(s)";
+      // -u'' = sin(3 pi x) with u(0) = u(1) = 0: u = sin(3 pi x) / (3 pi)^2, to O(h^2).
+      double err = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        err = std::max(err, std::abs(x[i] - std::sin(3.0 * M_PI * h * double(i + 1)) /
+                                               (9.0 * M_PI * M_PI)));
+      EXPECT_LT(err, 1e-5);
+    }
+  }
+}
+
+TEST(MultigridCycle, RefusesInconsistentLevels) {
+  pressure::VCycle v;
+  EXPECT_THROW(v.build({laplacian(7), laplacian(3)}, {}), std::invalid_argument);
+  EXPECT_THROW(v.build({laplacian(7), laplacian(3)}, {interpolation(5)}), std::invalid_argument);
+  EXPECT_THROW(v.build({from_dense({{1, 1}, {1, 1}})}, {}), std::invalid_argument);  // singular
+}
