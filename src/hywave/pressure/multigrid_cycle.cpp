@@ -22,52 +22,71 @@ int threads_for(std::size_t n) {
 /// Block [begin, end) of thread `t` of `nt` over n rows (the same split for every sweep).
 inline std::size_t block_begin(std::size_t n, int t, int nt) { return n * t / nt; }
 
-/// x = (D + L_B)^-1 b: forward Gauss-Seidel from a zero guess; L_B is the strictly lower part
-/// within each thread's block (columns outside it read the zero guess).
-void forward_sweep_from_zero(const CsrMatrix& a, const std::vector<double>& inv_d,
-                             const std::vector<double>& b, std::vector<double>& x) {
+/// x = (D + L_B)^-1 b, forward Gauss-Seidel from a zero guess (L_B: the strictly lower part
+/// within each thread's block; columns outside it read the zero guess), then the residual
+/// r = b - A x. By the sweep's own equations that residual is -(U x) - (the block-external lower
+/// part) x, so only the upper half of each row is read again (and, with more than one thread,
+/// the lower entries left of the block).
+void forward_sweep_and_residual(const CsrMatrix& a, const std::vector<std::uint32_t>& mid,
+                                const std::vector<double>& inv_d, const std::vector<double>& b,
+                                std::vector<double>& x, std::vector<double>& r) {
   const std::size_t n = a.rows;
   const int nt = threads_for(n);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     const std::size_t lo = block_begin(n, t, nt), hi = block_begin(n, t + 1, nt);
-    for (std::size_t i = lo; i < hi; ++i) x[i] = 0.0;
     for (std::size_t i = lo; i < hi; ++i) {
-      if (inv_d[i] == 0.0) continue;
+      if (inv_d[i] == 0.0) {
+        x[i] = 0.0;
+        continue;
+      }
       double s = b[i];
-      for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
+      for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k) {
         const std::size_t j = a.col[k];
-        if (j >= lo && j < i) s -= a.val[k] * x[j];  // later rows and other blocks are still 0
+        if (j >= lo) s -= a.val[k] * x[j];  // other blocks are still at the zero guess
       }
       x[i] = s * inv_d[i];
+    }
+#pragma omp barrier
+    for (std::size_t i = lo; i < hi; ++i) {
+      double s = 0.0;
+      for (std::uint32_t k = mid[i]; k < a.row_start[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
+      if (inv_d[i] == 0.0) {  // the sweep left this row alone: its whole residual
+        for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k) s += a.val[k] * x[a.col[k]];
+        r[i] = b[i] - s;
+        continue;
+      }
+      if (lo > 0)
+        for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k)
+          if (a.col[k] < lo) s += a.val[k] * x[a.col[k]];
+      r[i] = -s;
     }
   }
 }
 
-/// x += (D + U_B)^-1 (b - A x): backward Gauss-Seidel, the adjoint of the forward sweep; columns
-/// in other blocks read the values from before the sweep (kept in old).
-void backward_sweep(const CsrMatrix& a, const std::vector<double>& inv_d,
-                    const std::vector<double>& b, std::vector<double>& x,
-                    std::vector<double>& old) {
+/// x = x0 + (D + U_B)^-1 (b - A x0), backward Gauss-Seidel, the adjoint of the forward sweep,
+/// from x0 (in `old`; x's own values are not read). Lower entries and columns of other blocks
+/// read x0, the block's upper entries the values just swept.
+void backward_sweep(const CsrMatrix& a, const std::vector<std::uint32_t>& mid,
+                    const std::vector<double>& inv_d, const std::vector<double>& b,
+                    const std::vector<double>& old, std::vector<double>& x) {
   const std::size_t n = a.rows;
   const int nt = threads_for(n);
-  if (nt > 1) {
-#pragma omp parallel for num_threads(nt) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) old[i] = x[i];
-  }
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     const std::size_t lo = block_begin(n, t, nt), hi = block_begin(n, t + 1, nt);
-    const double* other = nt > 1 ? old.data() : x.data();
     for (std::size_t i = hi; i-- > lo;) {
-      if (inv_d[i] == 0.0) continue;
+      if (inv_d[i] == 0.0) {
+        x[i] = old[i];
+        continue;
+      }
       double s = b[i];
-      for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
+      for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k) s -= a.val[k] * old[a.col[k]];
+      for (std::uint32_t k = mid[i]; k < a.row_start[i + 1]; ++k) {
         const std::size_t j = a.col[k];
-        if (j == i) continue;
-        s -= a.val[k] * (j >= lo && j < hi ? x[j] : other[j]);
+        s -= a.val[k] * (j < hi ? x[j] : old[j]);
       }
       x[i] = s * inv_d[i];
     }
@@ -83,6 +102,31 @@ void multiply(const CsrMatrix& a, const std::vector<double>& x, double* y) {
     for (std::uint32_t k = a.row_start[r]; k < a.row_start[r + 1]; ++k) s += a.val[k] * x[a.col[k]];
     y[r] = s;
   }
+}
+
+/// Reorders each row of a square matrix into its strictly lower entries, then its strictly upper
+/// ones (each in their stored order), and takes the diagonal out: mid[i] is where row i's upper
+/// part starts, inv_d[i] = 1 / a_ii (0 where there is no non-zero diagonal).
+void split_rows(CsrMatrix& a, std::vector<std::uint32_t>& mid, std::vector<double>& inv_d) {
+  const std::size_t n = a.rows;
+  mid.assign(n, 0);
+  inv_d.assign(n, 0.0);
+  CsrMatrix s;
+  s.rows = n;
+  s.row_start.assign(n + 1, 0);
+  s.col.reserve(a.col.size());
+  s.val.reserve(a.val.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      if (a.col[k] < i) s.col.push_back(a.col[k]), s.val.push_back(a.val[k]);
+    mid[i] = static_cast<std::uint32_t>(s.col.size());
+    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
+      if (a.col[k] > i) s.col.push_back(a.col[k]), s.val.push_back(a.val[k]);
+      if (a.col[k] == i && a.val[k] != 0.0) inv_d[i] = 1.0 / a.val[k];
+    }
+    s.row_start[i + 1] = static_cast<std::uint32_t>(s.col.size());
+  }
+  a = std::move(s);
 }
 
 void check_csr(const CsrMatrix& m, std::size_t cols, const std::string& what) {
@@ -127,30 +171,25 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
       check_csr(p[l], a[l + 1].rows, "interpolation " + std::to_string(l));
     }
   }
+  // The coarsest matrix, dense, for its direct solve.
+  const CsrMatrix& c = a.back();
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(Eigen::Index(c.rows), Eigen::Index(c.rows));
+  for (std::size_t i = 0; i < c.rows; ++i)
+    for (std::uint32_t k = c.row_start[i]; k < c.row_start[i + 1]; ++k)
+      dense(Eigen::Index(i), Eigen::Index(c.col[k])) += c.val[k];
+  if (c.rows > 0 && !Eigen::FullPivLU<Eigen::MatrixXd>(dense).isInvertible())
+    throw std::invalid_argument("multigrid: the coarsest matrix is singular");
   levels_.resize(a.size());
   for (std::size_t l = 0; l < a.size(); ++l) {
     Level& v = levels_[l];
     v.a = std::move(a[l]);
     const std::size_t n = v.a.rows;
-    v.inv_d.assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = v.a.row_start[i]; k < v.a.row_start[i + 1]; ++k)
-        if (v.a.col[k] == i && v.a.val[k] != 0.0) v.inv_d[i] = 1.0 / v.a.val[k];
     v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
-  }
-  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
-    levels_[l].p = std::move(p[l]);
-    levels_[l].r = transpose(levels_[l].p, levels_[l + 1].a.rows);
-  }
-  const CsrMatrix& c = levels_.back().a;
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(Eigen::Index(c.rows), Eigen::Index(c.rows));
-  for (std::size_t i = 0; i < c.rows; ++i)
-    for (std::uint32_t k = c.row_start[i]; k < c.row_start[i + 1]; ++k)
-      dense(Eigen::Index(i), Eigen::Index(c.col[k])) += c.val[k];
-  Eigen::FullPivLU<Eigen::MatrixXd> check(dense);
-  if (c.rows > 0 && !check.isInvertible()) {
-    levels_.clear();
-    throw std::invalid_argument("multigrid: the coarsest matrix is singular");
+    if (l + 1 < levels_.size()) {
+      split_rows(v.a, v.mid, v.inv_d);
+      v.p = std::move(p[l]);
+      v.r = transpose(v.p, a[l + 1].rows);  // a[l + 1] is moved in on the next pass
+    }
   }
   coarse_.compute(dense);
   coarse_rhs_.resize(Eigen::Index(c.rows));
@@ -174,21 +213,18 @@ void VCycle::cycle(std::size_t l) {
     return;
   }
   Level& c = levels_[l + 1];
-  forward_sweep_from_zero(v.a, v.inv_d, v.b, v.x);
-  multiply(v.a, v.x, v.t.data());
-  const int nt = threads_for(n);
-#pragma omp parallel for num_threads(nt) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) v.t[i] = v.b[i] - v.t[i];
-  multiply(v.r, v.t, c.b.data());
+  forward_sweep_and_residual(v.a, v.mid, v.inv_d, v.b, v.x, v.t);
+  multiply(v.r, v.t, c.b.data());  // restriction
   cycle(l + 1);
-#pragma omp parallel for num_threads(nt) schedule(static)
+  // Coarse-grid correction into t (the backward sweep's starting point).
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double s = 0.0;
+    double s = v.x[i];
     for (std::uint32_t k = v.p.row_start[i]; k < v.p.row_start[i + 1]; ++k)
       s += v.p.val[k] * c.x[v.p.col[k]];
-    v.x[i] += s;
+    v.t[i] = s;
   }
-  backward_sweep(v.a, v.inv_d, v.b, v.x, v.t);
+  backward_sweep(v.a, v.mid, v.inv_d, v.b, v.t, v.x);
 }
 
 }  // namespace hywave::pressure

@@ -46,9 +46,13 @@ class VCycle {
 
  private:
   struct Level {
-    CsrMatrix a, p, r;           ///< A_l; P_l and R_l = P_l^T (empty on the coarsest level)
-    std::vector<double> inv_d;   ///< 1 / diag(A_l), 0 where the diagonal is zero
-    std::vector<double> b, x, t; ///< right-hand side, solution, work vector
+    /// A_l without its diagonal, each row's strictly lower entries first, then its strictly
+    /// upper ones (from mid[i] on); the coarsest level keeps A as given.
+    CsrMatrix a;
+    std::vector<std::uint32_t> mid;
+    std::vector<double> inv_d;    ///< 1 / diag(A_l), 0 where the diagonal is zero
+    CsrMatrix p, r;               ///< P_l and R_l = P_l^T (empty on the coarsest level)
+    std::vector<double> b, x, t;  ///< right-hand side, solution, work vector
   };
   void cycle(std::size_t l);
   std::vector<Level> levels_;
