@@ -93,7 +93,7 @@ SETTINGS = {
         # train's front spreads as it travels: 5 m and 7.5 m from the plunger its
         # height is complete only 3-4 periods after the group velocity's arrival (measured), so
         # each gauge's window starts 4 periods after it
-        "long_channel": {"end": 16.0, "spacing": 0.01, "margin_periods": 4.0},
+        "long_channel": {"end": 24.0, "spacing": 0.01, "margin_periods": 4.0},
         "channel_options": {"end": 10.0, "spacing": 0.01,
                             # a second case (e.g. examples/channel_T0.7_h0.5.yaml) gets only
                             # the rows of CHANNEL_OPTIONS in second_rows
