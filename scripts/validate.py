@@ -134,6 +134,11 @@ LONG_CHANNEL_OPTIONS = [
      {"interface.dummy_velocity": "potential", "interface.relaxation": "slow"}),
 ]
 
+# The long channel's reflection check: Goda-Suzuki gauge pairs (first gauge x, second x + dx) in
+# front of the absorber (which starts at 8.0 m).
+LONG_REFLECTION_X = [6.5, 7.0, 7.5]
+LONG_REFLECTION_DX = 0.4
+
 # The run-to-run scatter of the height decay: the potential row again with dt_max 1 % smaller
 # (a change that should not matter).
 CHANNEL_REPEAT = ("dummy_velocity = potential, time.dt_max = 0.99e-3 (repeat)",
@@ -1376,18 +1381,24 @@ def validate_long_channel(r, figdir):
              "(scripts/waves.py), so the far gauges of a short run drop out; the height decay per "
              "wavelength is 1 - H(x + L)/H(x) from a fit of log H along the gauges, over all of "
              "them (the five wavelengths) and over the first and the second half. Target (issue "
-             "6): under 1 % per wavelength.", ""]
+             "6): under 1 % per wavelength. Reflection: the absorber's reflection coefficient kr by "
+             "the two-gauge method of Goda & Suzuki (1976; scripts/waves.py, `reflection`) for "
+             f"the gauge pairs {', '.join(f'{a:g}/{a + LONG_REFLECTION_DX:g} m' for a in LONG_REFLECTION_X)} "
+             f"(dx = {LONG_REFLECTION_DX:g} m, dx/L = 0.26; kh = 2.08), over the record from when "
+             "the wave reflected at the far wall has passed the pair to the end of the run; mean "
+             "of the pairs and their range. Target (issue 6): kr under 5 %.", ""]
     jobs = [(label, "long_" + channel_run_name(case_file, dict(sets, spacing=cfg["spacing"])),
              dict(sets, spacing=cfg["spacing"])) for label, sets in LONG_CHANNEL_OPTIONS]
     results = run_jobs(r, jobs, lambda j: (j[1], case_file, cfg["end"], j[2]))
     lines += ["| option | gauges | wavelength error | height decay per wavelength, all / first / "
-              "second half | H at the first / last gauge [mm] | target | wall time | status |",
-              "|---|---:|---:|---:|---:|---|---:|---|"]
+              "second half | H at the first / last gauge [mm] | target | reflection kr | wall time | "
+              "status |",
+              "|---|---:|---:|---:|---:|---|---:|---:|---|"]
     series = []
     for (label, name, sets), (outdir, summ, cmd) in results:
         msg = run_failure(summ)
         if msg is not None:
-            lines.append(f"| {label} | - | - | - | - | - | - | failed: {msg} |")
+            lines.append(f"| {label} | - | - | - | - | - | - | - | failed: {msg} |")
             continue
         try:
             res = waves.analyse_run(outdir, margin_periods=cfg["margin_periods"])
@@ -1400,13 +1411,20 @@ def validate_long_channel(r, figdir):
             d1 = waves.height_decay(xs[xs <= mid], hs[xs <= mid], L)
             d2 = waves.height_decay(xs[xs >= mid], hs[xs >= mid], L)
         except Exception as e:  # noqa: BLE001 - reported in the table
-            lines.append(f"| {label} | - | - | - | - | - | - | analysis: {e} |")
+            lines.append(f"| {label} | - | - | - | - | - | - | - | analysis: {e} |")
             continue
+        try:
+            krs = [waves.reflection(outdir, a, a + LONG_REFLECTION_DX)["kr"]
+                   for a in LONG_REFLECTION_X]
+            kr = (f"{100 * np.mean(krs):.1f} % ({100 * min(krs):.1f}-{100 * max(krs):.1f}) "
+                  f"{'PASS' if np.mean(krs) < 0.05 else '**FAIL**'}")
+        except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
+            kr = f"- ({e})"
         ok = "PASS" if d_all < 0.01 else "**FAIL**"
         lines.append(f"| {label} | {len(g)} ({xs.min():.1f}-{xs.max():.1f} m) | "
                      f"{100 * res['wavelength_error']:+.2f} % | {100 * d_all:+.2f} % / "
                      f"{100 * d1:+.2f} % / {100 * d2:+.2f} % | {1e3 * hs[0]:.1f} / {1e3 * hs[-1]:.1f} | "
-                     f"{ok} | {fmt_s(summ['wall_time_s'])} | completed |")
+                     f"{ok} | {kr} | {fmt_s(summ['wall_time_s'])} | completed |")
         series.append((label, xs, hs))
     lines += commands_lines(results)
     if series:

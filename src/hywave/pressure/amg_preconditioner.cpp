@@ -154,10 +154,13 @@ class HypreAmg final : public Preconditioner {
       return;
     }
     // Reused hierarchy: gather the matched rows, one V-cycle, scatter; Jacobi on the others.
+    // (old_of_new_ is one-to-one where it is set: the scatter's writes never collide.)
     const std::size_t n = old_of_new_.size();
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       if (old_of_new_[i] >= 0) r_old_[old_of_new_[i]] = r[i];
     v_cycle(r_old_.data(), z_old_.data());
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       z[i] = old_of_new_[i] >= 0 ? z_old_[old_of_new_[i]] : inv_diag_[i] * r[i];
   }
@@ -171,6 +174,7 @@ class HypreAmg final : public Preconditioner {
     old_of_new_.resize(n);
     jacobi_inverse(op, inv_diag_);
     std::size_t matched = 0;
+#pragma omp parallel for schedule(static) reduction(+ : matched)
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t k = keys[i];
       const std::int32_t o =
