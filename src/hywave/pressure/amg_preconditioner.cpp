@@ -9,7 +9,8 @@
 // out of hypre after each set-up, frees hypre's objects, and runs the cycle itself with OpenMP
 // (multigrid_cycle.hpp): the same smoother (one forward Gauss-Seidel sweep down, one backward up,
 // hypre's relaxation types 3 and 4) and coarsest-level direct solve, so with one thread it is the
-// cycle hypre would apply, up to rounding. The set-up stays on one thread.
+// cycle hypre would apply, on the hierarchy's entries rounded to single precision (the same
+// iteration counts on the dam break). The set-up stays on one thread.
 //
 // The set-up (coarsening, interpolation, Galerkin products) costs about as much as the solve. The
 // PPE matrix changes little from one step to the next, so the hierarchy of one step serves as the

@@ -27,7 +27,8 @@ inline std::size_t block_begin(std::size_t n, int t, int nt) { return n * t / nt
 /// r = b - A x. By the sweep's own equations that residual is -(U x) - (the block-external lower
 /// part) x, so only the upper half of each row is read again (and, with more than one thread,
 /// the lower entries left of the block).
-void forward_sweep_and_residual(const CsrMatrix& a, const std::vector<std::uint32_t>& mid,
+template <class M>
+void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mid,
                                 const std::vector<double>& inv_d, const std::vector<double>& b,
                                 std::vector<double>& x, std::vector<double>& r) {
   const std::size_t n = a.rows;
@@ -68,7 +69,8 @@ void forward_sweep_and_residual(const CsrMatrix& a, const std::vector<std::uint3
 /// x = x0 + (D + U_B)^-1 (b - A x0), backward Gauss-Seidel, the adjoint of the forward sweep,
 /// from x0 (in `old`; x's own values are not read). Lower entries and columns of other blocks
 /// read x0, the block's upper entries the values just swept.
-void backward_sweep(const CsrMatrix& a, const std::vector<std::uint32_t>& mid,
+template <class M>
+void backward_sweep(const M& a, const std::vector<std::uint32_t>& mid,
                     const std::vector<double>& inv_d, const std::vector<double>& b,
                     const std::vector<double>& old, std::vector<double>& x) {
   const std::size_t n = a.rows;
@@ -94,7 +96,8 @@ void backward_sweep(const CsrMatrix& a, const std::vector<std::uint32_t>& mid,
 }
 
 /// y = A x over the rows of A, threaded when the matrix is large enough to pay.
-void multiply(const CsrMatrix& a, const std::vector<double>& x, double* y) {
+template <class M>
+void multiply(const M& a, const std::vector<double>& x, double* y) {
   const std::size_t n = a.rows;
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t r = 0; r < n; ++r) {
@@ -122,11 +125,25 @@ void split_rows(CsrMatrix& a, std::vector<std::uint32_t>& mid, std::vector<doubl
     mid[i] = static_cast<std::uint32_t>(s.col.size());
     for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
       if (a.col[k] > i) s.col.push_back(a.col[k]), s.val.push_back(a.val[k]);
-      if (a.col[k] == i && a.val[k] != 0.0) inv_d[i] = 1.0 / a.val[k];
+      // the diagonal as the single-precision sweeps see the matrix (see to_single)
+      if (a.col[k] == i && float(a.val[k]) != 0.0f) inv_d[i] = 1.0 / double(float(a.val[k]));
     }
     s.row_start[i + 1] = static_cast<std::uint32_t>(s.col.size());
   }
   a = std::move(s);
+}
+
+/// The matrix with its entries rounded to single precision, for the cycle's sweeps and
+/// transfers: they stream these entries, and 4 bytes an entry instead of 8 cut that traffic by a
+/// third. The cycle stays an exact linear map (the one of the rounded hierarchy), symmetric
+/// where the hierarchy is (equal entries round equally), and it sums in double precision.
+CsrMatrixF to_single(CsrMatrix&& a) {
+  CsrMatrixF f;
+  f.rows = a.rows;
+  f.row_start = std::move(a.row_start);
+  f.col = std::move(a.col);
+  f.val.assign(a.val.begin(), a.val.end());
+  return f;
 }
 
 void check_csr(const CsrMatrix& m, std::size_t cols, const std::string& what) {
@@ -182,13 +199,15 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
   levels_.resize(a.size());
   for (std::size_t l = 0; l < a.size(); ++l) {
     Level& v = levels_[l];
-    v.a = std::move(a[l]);
-    const std::size_t n = v.a.rows;
+    const std::size_t n = a[l].rows;
+    v.rows = n;
     v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
     if (l + 1 < levels_.size()) {
-      split_rows(v.a, v.mid, v.inv_d);
-      v.p = std::move(p[l]);
-      v.r = transpose(v.p, a[l + 1].rows);  // a[l + 1] is moved in on the next pass
+      split_rows(a[l], v.mid, v.inv_d);
+      CsrMatrix r = transpose(p[l], a[l + 1].rows);
+      v.a = to_single(std::move(a[l]));
+      v.p = to_single(std::move(p[l]));
+      v.r = to_single(std::move(r));
     }
   }
   coarse_.compute(dense);
@@ -205,7 +224,7 @@ void VCycle::apply(std::span<const double> b, std::span<double> x) {
 
 void VCycle::cycle(std::size_t l) {
   Level& v = levels_[l];
-  const std::size_t n = v.a.rows;
+  const std::size_t n = v.rows;
   if (l + 1 == levels_.size()) {  // coarsest: exact solve
     for (std::size_t i = 0; i < n; ++i) coarse_rhs_[Eigen::Index(i)] = v.b[i];
     const Eigen::VectorXd s = coarse_.solve(coarse_rhs_);

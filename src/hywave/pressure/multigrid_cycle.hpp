@@ -19,6 +19,10 @@
 // other blocks ("hybrid" Gauss-Seidel, as hypre's relaxation type 3 is with OpenMP). The blocks
 // depend only on the thread count, so the result is reproducible for a given thread count; with
 // one thread it is plain Gauss-Seidel.
+//
+// The cycle keeps its matrices with single-precision entries (sums in double): the sweeps stream
+// them, so that cuts their memory traffic by a third, and the cycle stays an exact, symmetric
+// linear map (the one of the rounded hierarchy), which is all a preconditioner must be.
 #pragma once
 #include <Eigen/Dense>
 #include <span>
@@ -27,6 +31,14 @@
 #include "hywave/pressure/csr_matrix.hpp"
 
 namespace hywave::pressure {
+
+/// CSR with single-precision entries: the cycle's own copy of its hierarchy (multigrid_cycle.cpp,
+/// to_single).
+struct CsrMatrixF {
+  std::size_t rows = 0;
+  std::vector<std::uint32_t> row_start, col;
+  std::vector<float> val;
+};
 
 /// B = A^T for a matrix of `cols` columns.
 CsrMatrix transpose(const CsrMatrix& a, std::size_t cols);
@@ -39,19 +51,20 @@ class VCycle {
   void build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p);
   /// x = M^-1 b, with b and x of size rows().
   void apply(std::span<const double> b, std::span<double> x);
-  std::size_t rows() const { return levels_.empty() ? 0 : levels_[0].a.rows; }
+  std::size_t rows() const { return levels_.empty() ? 0 : levels_[0].rows; }
   int num_levels() const { return static_cast<int>(levels_.size()); }
   bool empty() const { return levels_.empty(); }
   void clear() { levels_.clear(); }
 
  private:
   struct Level {
+    std::size_t rows = 0;
     /// A_l without its diagonal, each row's strictly lower entries first, then its strictly
-    /// upper ones (from mid[i] on); the coarsest level keeps A as given.
-    CsrMatrix a;
+    /// upper ones (from mid[i] on); empty on the coarsest level (solved densely).
+    CsrMatrixF a;
     std::vector<std::uint32_t> mid;
     std::vector<double> inv_d;    ///< 1 / diag(A_l), 0 where the diagonal is zero
-    CsrMatrix p, r;               ///< P_l and R_l = P_l^T (empty on the coarsest level)
+    CsrMatrixF p, r;              ///< P_l and R_l = P_l^T (empty on the coarsest level)
     std::vector<double> b, x, t;  ///< right-hand side, solution, work vector
   };
   void cycle(std::size_t l);
