@@ -260,11 +260,13 @@ TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
 // drains the wave at the amplitude rate sinh(2k(h - d)) / (2 tau sinh(2kh)); with tau = 0.5 s that
 // is 0.14 /s here. Acting everywhere, it must add that drain (within 50 %); acting only at the
 // ends (the default), it must leave the decay within 30 % of that drain of the decay without any
-// relaxation (the mode's antinodes are at the end walls, so some drain remains).
+// relaxation (the mode's antinodes are at the end walls, so some drain remains). The record is
+// 2.5 s (three periods): over 1.7 s the fitted rates moved by up to 0.05 /s with rounding-level
+// changes of the solvers (chaotic particle motion), a third of the drain.
 TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
-  const Sloshing none = run_sloshing(1.7, ", relaxation_time: 0");
-  const Sloshing ends = run_sloshing(1.7, ", relaxation_time: 0.5, relaxation: ends");
-  const Sloshing all = run_sloshing(1.7, ", relaxation_time: 0.5, relaxation: everywhere");
+  const Sloshing none = run_sloshing(2.5, ", relaxation_time: 0");
+  const Sloshing ends = run_sloshing(2.5, ", relaxation_time: 0.5, relaxation: ends");
+  const Sloshing all = run_sloshing(2.5, ", relaxation_time: 0.5, relaxation: everywhere");
   ASSERT_EQ(none.lost + ends.lost + all.lost, 0u);
   double amp = 0.0;
   const double omega =

@@ -1,6 +1,8 @@
 // Lower-region BEM solver of the hybrid MPS-BEM tank (see solver.hpp for the formulation).
 #include "hywave/bem/solver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +19,21 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// y = A x with the rows of A split over the OpenMP threads (Eigen threads only matrix-matrix
+/// products). Each row's sum is Eigen's, whatever the split, so the result does not depend on
+/// the scheduling; small products stay on one thread.
+void threaded_product(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                      const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) {
+  const Eigen::Index rows = a.rows();
+  const int nt = a.size() >= 100000 ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num(), T = omp_get_num_threads();
+    const Eigen::Index lo = rows * t / T, hi = rows * (t + 1) / T;
+    if (hi > lo) y.segment(lo, hi - lo).noalias() = a.middleRows(lo, hi - lo) * x;
+  }
 }
 
 }  // namespace
@@ -227,15 +244,18 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
 
   const auto t_factor = std::chrono::steady_clock::now();
   lu_.compute(system);
-  factorization_s_ = seconds_since(t_factor);
   rcond_ = lu_.rcond();
   if (!(rcond_ > 1e-14)) {
     throw SimulationError(
         "bem::LowerRegionSolver: singular BEM system (rcond = " + std::to_string(rcond_) + ")");
   }
+  // S = M^-1 B, once: each step is then one dense product unknowns = S known, which threads,
+  // instead of B's product and two triangular solves, which do not.
+  solution_operator_ = lu_.solve(rhs_operator_);
+  rhs_operator_.resize(0, 0);
+  factorization_s_ = seconds_since(t_factor);
 
   known_.setZero(ni + nq);
-  rhs_.setZero(n);
   unknown_.setZero(n);
   q_interface_.setZero(ni);
   phi_walls_.setZero(n_wall_nodes());
@@ -287,12 +307,8 @@ void LowerRegionSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& phi_inter
 
 void LowerRegionSolver::back_substitute() {
   const int ni = n_interface();
-  // rhs = B k;  P M = L U  =>  x = U^-1 L^-1 P rhs. All buffers are preallocated.
-  rhs_.noalias() = rhs_operator_ * known_;
-  const auto& perm = lu_.permutationP().indices();
-  for (Eigen::Index i = 0; i < rhs_.size(); ++i) unknown_(perm(i)) = rhs_(i);
-  lu_.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(unknown_);
-  lu_.matrixLU().triangularView<Eigen::Upper>().solveInPlace(unknown_);
+  // M x = B k  =>  x = S k. All buffers are preallocated.
+  threaded_product(solution_operator_, known_, unknown_);
   q_interface_ = unknown_.head(ni);
   phi_walls_ = unknown_.tail(n_wall_nodes());
   for (int k = 0; k < ni; ++k) phi_nodes_(interface_nodes_[k]) = known_(k);
@@ -311,8 +327,7 @@ const Eigen::MatrixXd& LowerRegionSolver::interface_flux_operator() {
   if (flux_operator_.size() == 0) {
     // Columns of M^-1 B for the interface data, restricted to the interface-flux unknowns.
     const int ni = n_interface();
-    const Eigen::MatrixXd rhs = rhs_operator_.leftCols(ni);
-    flux_operator_ = lu_.solve(rhs).topRows(ni);
+    flux_operator_ = solution_operator_.topLeftCorner(ni, ni);
   }
   return flux_operator_;
 }
@@ -321,7 +336,7 @@ void LowerRegionSolver::interface_velocity_response(const Eigen::VectorXd& dphi,
                                                     Eigen::VectorXd& du, Eigen::VectorXd& dw) {
   const Eigen::MatrixXd& q = interface_flux_operator();
   dw.resize(n_interface());
-  dw.noalias() = q * dphi;
+  threaded_product(q, dphi, dw);
   interface_velocity_from(dphi, nullptr, du, dw);
 }
 

@@ -19,8 +19,9 @@
 // unknown and both fluxes prescribed. So unknowns = nodes, no double nodes are needed.
 // Unknowns: q at interface (Dirichlet) nodes, phi at wall and bottom (Neumann) nodes. Reordered,
 // the system is M x = B k with k = [phi_I; q_W] the known data and x = [q_I; phi_W]. M is
-// LU-factorized once (partial pivoting); B is kept, so a step is one mat-vec B k plus two
-// triangular solves, O(N^2), without allocation.
+// LU-factorized once (partial pivoting) and the solution operator S = M^-1 B formed from it once
+// (O(N^3), like the factorization), so a step is one mat-vec x = S k, O(N^2), threaded over rows,
+// without allocation.
 //
 // Accuracy: linear elements interpolate phi and q to O(h^2); the interface flux converges at
 // O(h^2) in the max norm for smooth fields (see tests/verification/test_bem_convergence.cpp
@@ -118,6 +119,7 @@ class LowerRegionSolver {
   Vec2 gradient_at(Vec2 p) const;
 
   double assembly_seconds() const { return assembly_s_; }
+  /// The LU factorization and the solution operator S formed from it.
   double factorization_seconds() const { return factorization_s_; }
   /// Reciprocal condition number estimate of the factorized system (Eigen's rcond()).
   double rcond() const { return rcond_; }
@@ -144,13 +146,14 @@ class LowerRegionSolver {
   Eigen::VectorXd interface_x_;
   double x_min_ = 0.0, x_max_ = 0.0, region_size_ = 1.0;
 
-  Eigen::MatrixXd rhs_operator_;  // B
-  Eigen::MatrixXd flux_operator_;  // Q, lazily
+  Eigen::MatrixXd rhs_operator_;       // B (freed once S is formed)
+  Eigen::MatrixXd solution_operator_;  // S = M^-1 B: unknowns = S known
+  Eigen::MatrixXd flux_operator_;      // Q, lazily
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double assembly_s_ = 0.0, factorization_s_ = 0.0, rcond_ = 0.0;
 
   // Preallocated per-step buffers.
-  Eigen::VectorXd known_, rhs_, unknown_;
+  Eigen::VectorXd known_, unknown_;
   Eigen::VectorXd q_interface_, phi_walls_, phi_nodes_, q_ends_;
   Eigen::VectorXd u_nodes_, w_nodes_;
   // Second-order first-derivative stencil weights on the interface nodes (3 per node).
