@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -254,10 +255,19 @@ int expect_whole_files(const fs::path& dir) {
   return temps;
 }
 
-/// Starts `hywave run` on its own (output to `log`), single-threaded.
+/// Starts `hywave run` on its own (output to `log`), single-threaded. Under the sanitizers
+/// (make sanitize) the children it starts skip LeakSanitizer's exit check: on Debian 12's GCC 12
+/// LeakSanitizer read a bogus dynamic-TLS range ("DTLS 9 at 0x49b2-0x400005ab4") in the last
+/// restarted run of RestartCrash and crashed ("Tracer caught signal 11") after the run had
+/// completed, with and without this session's solver changes. This test is about whole files and
+/// identical outputs; the restart path's leaks stay checked by RestartIdentity (in the test
+/// process) and by RestartRefusal's hywave runs.
 pid_t launch(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string("exec env OMP_NUM_THREADS=1 ") + HYWAVE_CLI + " run " + args +
-                          " > " + log.string() + " 2>&1";
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string no_leak_check =
+      asan ? std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0 " : std::string();
+  const std::string cmd = std::string("exec env OMP_NUM_THREADS=1 ") + no_leak_check +
+                          HYWAVE_CLI + " run " + args + " > " + log.string() + " 2>&1";
   const pid_t pid = fork();
   if (pid == 0) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
