@@ -1378,7 +1378,9 @@ def validate_long_channel(r, figdir):
              f"{cfg['margin_periods']:g} periods: the train's front spreads as it travels, and 5 m "
              "and 7.5 m from the plunger the height was complete only 3-4 periods after the group "
              "velocity's arrival) to the end of the run, if that is at least two periods "
-             "(scripts/waves.py), so the far gauges of a short run drop out; the height decay per "
+             "(scripts/waves.py, `until_end`: the absorber's small reflection (kr in the table) is "
+             "inside the far gauges' windows), so the far gauges of a short run drop out; the "
+             "height decay per "
              "wavelength is 1 - H(x + L)/H(x) from a fit of log H along the gauges, over all of "
              "them (the five wavelengths) and over the first and the second half. Target (issue "
              "6): under 1 % per wavelength. Reflection: the absorber's reflection coefficient kr by "
@@ -1401,7 +1403,9 @@ def validate_long_channel(r, figdir):
             lines.append(f"| {label} | - | - | - | - | - | - | - | failed: {msg} |")
             continue
         try:
-            res = waves.analyse_run(outdir, margin_periods=cfg["margin_periods"])
+            # To the end of the record: the absorber's reflection (kr below) is inside the
+            # windows of the far gauges, rather than the far gauges left out.
+            res = waves.analyse_run(outdir, margin_periods=cfg["margin_periods"], until_end=True)
             g = res["gauges"]
             xs = np.array([q["x"] for q in g])
             hs = np.array([q["height"] for q in g])

@@ -195,7 +195,13 @@ def height_decay(xs, hs, wavelength):
     return float(1 - math.exp(slope * wavelength))
 
 
-def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=1.0):
+def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=1.0,
+            until_end=False):
+    """Per-gauge sinusoid fits and the wavelength and height decay along the gauge array. Each
+    gauge's window runs from the steady train's arrival (ramp + travel at the group velocity +
+    margin_periods) to the return of the far wall's reflection, or with until_end to the end of
+    the record (a tank with an absorbing zone, whose small reflection is then inside the windows:
+    measure it with reflection())."""
     pr = hywave_io.read_probes(outdir)
     t = pr["t"]
     theory = dispersion(period, depth, g)
@@ -204,7 +210,7 @@ def analyse(outdir, period, depth, length, ramp_periods, g=9.81, margin_periods=
     rows = []
     for x, name in gauge_columns(pr):
         t0 = ramp_periods * period + x / cg + margin_periods * period
-        t1 = min(t[-1], (2 * length - x) / cg - 0.5 * period)
+        t1 = t[-1] if until_end else min(t[-1], (2 * length - x) / cg - 0.5 * period)
         m = (t >= t0) & (t <= t1) & np.isfinite(pr[name])
         if t1 - t0 < 2 * period or m.sum() < 20:
             continue
@@ -310,14 +316,14 @@ def pressure_noise(outdir, x_range, z_range, t0, t1=None, box=0.1):
     return float(np.sqrt(np.mean(r ** 2))) if r.size else float("nan")
 
 
-def analyse_run(outdir, margin_periods=1.0):
+def analyse_run(outdir, margin_periods=1.0, until_end=False):
     with open(os.path.join(outdir, "case.yaml")) as f:
         case = yaml.safe_load(f)
     wm = case["wavemaker"]
     ch = case["geometry"]["channel"]
     return analyse(outdir, float(wm["period"]), float(ch["depth"]), float(ch["length"]),
                    float(wm.get("ramp_periods", 2.0)), float(case.get("gravity", 9.81)),
-                   margin_periods)
+                   margin_periods, until_end)
 
 
 def main(argv):
