@@ -18,57 +18,56 @@ using pressure::CsrMatrix;
 
 namespace {
 
-CsrMatrix from_dense(const std::vector<std::vector<double>>& d) {
+/// A rows x ? CSR matrix whose row i is filled by row(i, add), add(j, value) appending an entry.
+template <class Row>
+CsrMatrix build_csr(std::size_t rows, Row row) {
   CsrMatrix m;
-  m.rows = d.size();
+  m.rows = rows;
   m.row_start.push_back(0);
-  for (const auto& row : d) {
-    for (std::size_t j = 0; j < row.size(); ++j)
-      if (row[j] != 0.0) m.col.push_back(std::uint32_t(j)), m.val.push_back(row[j]);
+  auto add = [&m](std::size_t j, double v) {
+    m.col.push_back(std::uint32_t(j));
+    m.val.push_back(v);
+  };
+  for (std::size_t i = 0; i < rows; ++i) {
+    row(i, add);
     m.row_start.push_back(std::uint32_t(m.col.size()));
   }
   return m;
 }
 
+CsrMatrix from_dense(const std::vector<std::vector<double>>& d) {
+  return build_csr(d.size(), [&](std::size_t i, auto add) {
+    for (std::size_t j = 0; j < d[i].size(); ++j)
+      if (d[i][j] != 0.0) add(j, d[i][j]);
+  });
+}
+
 /// n x n tridiagonal (-1, 2, -1): the 1D Laplacian with Dirichlet ends.
 CsrMatrix laplacian(std::size_t n) {
-  CsrMatrix a;
-  a.rows = n;
-  a.row_start.push_back(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) a.col.push_back(std::uint32_t(i - 1)), a.val.push_back(-1.0);
-    a.col.push_back(std::uint32_t(i)), a.val.push_back(2.0);
-    if (i + 1 < n) a.col.push_back(std::uint32_t(i + 1)), a.val.push_back(-1.0);
-    a.row_start.push_back(std::uint32_t(a.col.size()));
-  }
-  return a;
+  return build_csr(n, [n](std::size_t i, auto add) {
+    if (i > 0) add(i - 1, -1.0);
+    add(i, 2.0);
+    if (i + 1 < n) add(i + 1, -1.0);
+  });
 }
 
 /// Linear interpolation from the (n - 1) / 2 odd points of an n-point grid (n odd).
 CsrMatrix interpolation(std::size_t n) {
-  CsrMatrix p;
-  p.rows = n;
-  p.row_start.push_back(0);
-  for (std::size_t i = 0; i < n; ++i) {
+  return build_csr(n, [n](std::size_t i, auto add) {
     if (i % 2 == 1) {
-      p.col.push_back(std::uint32_t(i / 2)), p.val.push_back(1.0);
+      add(i / 2, 1.0);
     } else {
-      if (i > 0) p.col.push_back(std::uint32_t(i / 2 - 1)), p.val.push_back(0.5);
-      if (i + 1 < n) p.col.push_back(std::uint32_t(i / 2)), p.val.push_back(0.5);
+      if (i > 0) add(i / 2 - 1, 0.5);
+      if (i + 1 < n) add(i / 2, 0.5);
     }
-    p.row_start.push_back(std::uint32_t(p.col.size()));
-  }
-  return p;
+  });
 }
 
 /// C = P^T A P by sparse products (row-wise accumulation).
 CsrMatrix galerkin(const CsrMatrix& a, const CsrMatrix& p, std::size_t nc) {
   const CsrMatrix pt = pressure::transpose(p, nc);
   std::vector<double> acc(a.rows, 0.0), acc2(nc, 0.0);
-  CsrMatrix c;
-  c.rows = nc;
-  c.row_start.push_back(0);
-  for (std::size_t r = 0; r < nc; ++r) {
+  return build_csr(nc, [&](std::size_t r, auto add) {
     std::fill(acc.begin(), acc.end(), 0.0);
     for (std::uint32_t k = pt.row_start[r]; k < pt.row_start[r + 1]; ++k)  // row r of P^T A
       for (std::uint32_t q = a.row_start[pt.col[k]]; q < a.row_start[pt.col[k] + 1]; ++q)
@@ -79,10 +78,8 @@ CsrMatrix galerkin(const CsrMatrix& a, const CsrMatrix& p, std::size_t nc) {
         for (std::uint32_t q = p.row_start[i]; q < p.row_start[i + 1]; ++q)
           acc2[p.col[q]] += acc[i] * p.val[q];
     for (std::size_t j = 0; j < nc; ++j)
-      if (std::abs(acc2[j]) > 1e-14) c.col.push_back(std::uint32_t(j)), c.val.push_back(acc2[j]);
-    c.row_start.push_back(std::uint32_t(c.col.size()));
-  }
-  return c;
+      if (std::abs(acc2[j]) > 1e-14) add(j, acc2[j]);
+  });
 }
 
 /// Levels of the 1D Laplacian on n = 2^k - 1 points down to `coarsest` points.
@@ -195,8 +192,8 @@ TEST(MultigridCycle, OneCyclePerIterationKeepsCgShortAndGivesTheSolution) {
       // -u'' = sin(3 pi x) with u(0) = u(1) = 0: u = sin(3 pi x) / (3 pi)^2, to O(h^2).
       double err = 0.0;
       for (std::size_t i = 0; i < n; ++i)
-        err = std::max(err, std::abs(x[i] - std::sin(3.0 * M_PI * h * double(i + 1)) /
-                                               (9.0 * M_PI * M_PI)));
+        err = std::max(
+            err, std::abs(x[i] - std::sin(3.0 * M_PI * h * double(i + 1)) / (9.0 * M_PI * M_PI)));
       EXPECT_LT(err, 1e-5);
     }
   }

@@ -12,6 +12,7 @@
 
 #include "hywave/bem/kernels.hpp"
 #include "hywave/errors.hpp"
+#include "hywave/util/parallel.hpp"
 
 namespace hywave::bem {
 
@@ -31,7 +32,8 @@ void threaded_product(const Eigen::Ref<const Eigen::MatrixXd>& a,
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num(), T = omp_get_num_threads();
-    const Eigen::Index lo = rows * t / T, hi = rows * (t + 1) / T;
+    const auto lo = Eigen::Index(par::block_begin(std::size_t(rows), t, T)),
+               hi = Eigen::Index(par::block_begin(std::size_t(rows), t + 1, T));
     if (hi > lo) y.segment(lo, hi - lo).noalias() = a.middleRows(lo, hi - lo) * x;
   }
 }
@@ -160,7 +162,7 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
   // into M (interface q unknown) or B (prescribed wall q).
   Eigen::MatrixXd h_mat = Eigen::MatrixXd::Zero(n, n);
   Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n, n);
-  rhs_operator_ = Eigen::MatrixXd::Zero(n, ni + nq);
+  Eigen::MatrixXd rhs_operator = Eigen::MatrixXd::Zero(n, ni + nq);  // B
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     const Vec2 xi = node_pos_[i];
@@ -175,8 +177,8 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
         system(i, slot_of_node_[n0]) -= in.g0;
         system(i, slot_of_node_[n1]) -= in.g1;
       } else {
-        rhs_operator_(i, ni + 2 * k) += in.g0;
-        rhs_operator_(i, ni + 2 * k + 1) += in.g1;
+        rhs_operator(i, ni + 2 * k) += in.g0;
+        rhs_operator(i, ni + 2 * k + 1) += in.g1;
       }
     }
     // c_i + H_ii from the constant-potential identity: c_i + sum_j H_ij = 0.
@@ -185,7 +187,7 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
     for (int j = 0; j < n; ++j) {
       const int s = slot_of_node_[j];
       if (s < ni) {
-        rhs_operator_(i, s) -= h_mat(i, j);
+        rhs_operator(i, s) -= h_mat(i, j);
       } else {
         system(i, s) += h_mat(i, j);
       }
@@ -243,16 +245,15 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
   assembly_s_ = seconds_since(t_assembly);
 
   const auto t_factor = std::chrono::steady_clock::now();
-  lu_.compute(system);
-  rcond_ = lu_.rcond();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(system);
+  rcond_ = lu.rcond();
   if (!(rcond_ > 1e-14)) {
     throw SimulationError(
         "bem::LowerRegionSolver: singular BEM system (rcond = " + std::to_string(rcond_) + ")");
   }
   // S = M^-1 B, once: each step is then one dense product unknowns = S known, which threads,
   // instead of B's product and two triangular solves, which do not.
-  solution_operator_ = lu_.solve(rhs_operator_);
-  rhs_operator_.resize(0, 0);
+  solution_operator_ = lu.solve(rhs_operator);
   factorization_s_ = seconds_since(t_factor);
 
   known_.setZero(ni + nq);

@@ -94,7 +94,8 @@ class LowerRegionSolver {
   /// Interface velocity at the interface nodes from the last solve(): u = dphi/dx by
   /// second-order (non-uniform) 3-point differences of the nodal phi (at a corner with a
   /// vertical wall: the wall's prescribed normal velocity, and w from the parabola with zero
-  /// slope through the next two nodes), w = dphi/dz = q elsewhere (outward normal of the lower region at the interface is +z).
+  /// slope through the next two nodes), w = dphi/dz = q elsewhere (outward normal of the lower
+  /// region at the interface is +z).
   const Eigen::VectorXd& interface_u() const { return u_nodes_; }
   const Eigen::VectorXd& interface_w() const { return w_nodes_; }
   /// The interface flux as a linear map of the interface potential with the walls still
@@ -146,10 +147,8 @@ class LowerRegionSolver {
   Eigen::VectorXd interface_x_;
   double x_min_ = 0.0, x_max_ = 0.0, region_size_ = 1.0;
 
-  Eigen::MatrixXd rhs_operator_;       // B (freed once S is formed)
   Eigen::MatrixXd solution_operator_;  // S = M^-1 B: unknowns = S known
   Eigen::MatrixXd flux_operator_;      // Q, lazily
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double assembly_s_ = 0.0, factorization_s_ = 0.0, rcond_ = 0.0;
 
   // Preallocated per-step buffers.
@@ -158,7 +157,7 @@ class LowerRegionSolver {
   Eigen::VectorXd u_nodes_, w_nodes_;
   // Second-order first-derivative stencil weights on the interface nodes (3 per node).
   Eigen::Matrix<double, Eigen::Dynamic, 3> du_weights_;
-  Eigen::VectorXi du_first_;  // first index of the 3-point stencil of each node
+  Eigen::VectorXi du_first_;                // first index of the 3-point stencil of each node
   std::array<int, 2> corner_slot_{-1, -1};  // slot in known_ of the wall flux at each end node
   std::array<double, 2> corner_nx_{0.0, 0.0};
 };

@@ -83,9 +83,6 @@ constexpr std::size_t kMaxChangedRows = 16;
 class HypreAmg final : public Preconditioner {
  public:
   explicit HypreAmg(int reuse) : reuse_(std::max(reuse, 1)) { HypreRuntime::ensure(); }
-  ~HypreAmg() override {
-    if (HypreRuntime::alive()) release();
-  }
   std::string name() const override { return "amg"; }
 
   void setup(const LinearOperator& op) override {
@@ -140,7 +137,7 @@ class HypreAmg final : public Preconditioner {
         if (c >= a.rows) r.fail("checkpoint holds an inconsistent AMG matrix");
       full_setup(a, keys);
     } else {
-      release();
+      cycle_.clear();
     }
     solves_since_setup_ = static_cast<int>(solves);
     applies_ = applies;
@@ -149,9 +146,9 @@ class HypreAmg final : public Preconditioner {
 
   void apply(std::span<const double> r, std::span<double> z) override {
     ++applies_;
-    if (n_ == 0) return;
+    if (cycle_.empty()) return;
     if (!mapped_) {
-      v_cycle(r.data(), z.data());
+      cycle_.apply(r, z);
       return;
     }
     // Reused hierarchy: gather the matched rows, one V-cycle, scatter; Jacobi on the others.
@@ -160,7 +157,7 @@ class HypreAmg final : public Preconditioner {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       if (old_of_new_[i] >= 0) r_old_[old_of_new_[i]] = r[i];
-    v_cycle(r_old_.data(), z_old_.data());
+    cycle_.apply(r_old_, z_old_);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       z[i] = old_of_new_[i] >= 0 ? z_old_[old_of_new_[i]] : inv_diag_[i] * r[i];
@@ -184,22 +181,22 @@ class HypreAmg final : public Preconditioner {
       matched += o >= 0;
     }
     mapped_ = true;
-    r_old_.assign(n_, 0.0);  // rows of the hierarchy without a match stay 0 in every apply
-    z_old_.resize(n_);
+    const std::size_t old_rows = cycle_.rows();
+    r_old_.assign(old_rows, 0.0);  // rows of the hierarchy without a match stay 0 in every apply
+    z_old_.resize(old_rows);
     // Every row that joined or left since the set-up is a rank-one change the old hierarchy does
     // not know (a particle that became free surface turns an unknown into a Dirichlet value), and
     // CG pays up to an iteration for each: at 640k rows, 400 changed rows took a solve from 12 to
     // 117 iterations. A few are cheap; beyond kMaxChangedRows a fresh set-up is.
-    const std::size_t changed = (n - matched) + (std::size_t(n_) - matched);
+    const std::size_t changed = (n - matched) + (old_rows - matched);
     return changed <= kMaxChangedRows;
   }
 
   void full_setup(const CsrMatrix& a, std::span<const std::int64_t> keys) {
-    release();
+    cycle_.clear();
     setup_a_ = a;  // kept for a checkpoint (see the file's comment)
     setup_keys_.assign(keys.begin(), keys.end());
     mapped_ = false;
-    n_ = static_cast<HYPRE_Int>(a.rows);
     old_row_of_key_.clear();
     if (!keys.empty()) {
       std::int64_t kmax = -1;
@@ -208,65 +205,85 @@ class HypreAmg final : public Preconditioner {
       for (std::size_t i = 0; i < keys.size(); ++i)
         if (keys[i] >= 0) old_row_of_key_[keys[i]] = std::int32_t(i);
     }
-    if (n_ == 0) return;
-    // Row sizes first, so that hypre allocates once; then all rows in one call.
-    ncols_.resize(n_), rows_.resize(n_), cols_.resize(a.col.size());
-    offd_.assign(n_, 0);
-    for (HYPRE_Int i = 0; i < n_; ++i) {
-      rows_[i] = i;
-      ncols_[i] = static_cast<HYPRE_Int>(a.row_start[i + 1] - a.row_start[i]);
-    }
-    for (std::size_t k = 0; k < a.col.size(); ++k) cols_[k] = static_cast<HYPRE_BigInt>(a.col[k]);
-    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n_ - 1, 0, n_ - 1, &ij_a_);
-    HYPRE_IJMatrixSetObjectType(ij_a_, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetDiagOffdSizes(ij_a_, ncols_.data(), offd_.data());
-    HYPRE_IJMatrixInitialize(ij_a_);
-    HYPRE_IJMatrixSetValues(ij_a_, n_, ncols_.data(), rows_.data(), cols_.data(), a.val.data());
-    HYPRE_IJMatrixAssemble(ij_a_);
-    HYPRE_IJMatrixGetObject(ij_a_, reinterpret_cast<void**>(&par_a_));
-    make_vector(ij_b_, par_b_);
-    make_vector(ij_x_, par_x_);
+    if (a.rows == 0) return;
+    std::vector<CsrMatrix> levels, interpolations;
+    boomeramg_hierarchy(a, levels, interpolations);
+    cycle_.build(std::move(levels), std::move(interpolations));
+  }
 
-    HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per application
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+  /// hypre objects of one set-up, destroyed when it ends (its hierarchy is copied out first).
+  struct HypreSetup {
+    HYPRE_IJMatrix ij_a = nullptr;
+    HYPRE_IJVector ij_b = nullptr, ij_x = nullptr;
+    HYPRE_Solver amg = nullptr;
+    ~HypreSetup() {
+      if (amg) HYPRE_BoomerAMGDestroy(amg);
+      if (ij_a) HYPRE_IJMatrixDestroy(ij_a);
+      if (ij_b) HYPRE_IJVectorDestroy(ij_b);
+      if (ij_x) HYPRE_IJVectorDestroy(ij_x);
+    }
+  };
+
+  /// BoomerAMG's set-up on `a` (rows > 0); its level matrices A_0.. and interpolations P_0..,
+  /// copied out of hypre (multigrid_cycle.hpp applies them).
+  static void boomeramg_hierarchy(const CsrMatrix& a, std::vector<CsrMatrix>& levels,
+                                  std::vector<CsrMatrix>& interpolations) {
+    const auto n = static_cast<HYPRE_Int>(a.rows);
+    // Row sizes first, so that hypre allocates once; then all rows in one call.
+    std::vector<HYPRE_Int> ncols(n), offd(n, 0);
+    std::vector<HYPRE_BigInt> rows(n), cols(a.col.begin(), a.col.end());
+    for (HYPRE_Int i = 0; i < n; ++i) {
+      rows[i] = i;
+      ncols[i] = static_cast<HYPRE_Int>(a.row_start[i + 1] - a.row_start[i]);
+    }
+    HypreSetup h;
+    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &h.ij_a);
+    HYPRE_IJMatrixSetObjectType(h.ij_a, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetDiagOffdSizes(h.ij_a, ncols.data(), offd.data());
+    HYPRE_IJMatrixInitialize(h.ij_a);
+    HYPRE_IJMatrixSetValues(h.ij_a, n, ncols.data(), rows.data(), cols.data(), a.val.data());
+    HYPRE_IJMatrixAssemble(h.ij_a);
+    HYPRE_ParCSRMatrix par_a = nullptr;
+    HYPRE_IJMatrixGetObject(h.ij_a, reinterpret_cast<void**>(&par_a));
+    HYPRE_ParVector par_b = make_vector(n, h.ij_b), par_x = make_vector(n, h.ij_x);
+
+    HYPRE_BoomerAMGCreate(&h.amg);
+    HYPRE_BoomerAMGSetPrintLevel(h.amg, 0);
+    HYPRE_BoomerAMGSetMaxIter(h.amg, 1);  // one V-cycle per application
+    HYPRE_BoomerAMGSetTol(h.amg, 0.0);
     // Tuned on the dam-break PPE (bench/micro_benchmarks.cpp, BM_PpeSolve, 10k-160k rows, ~28
     // entries a row): aggressive coarsening on the finest level and a strength threshold of 0.5
     // halve the set-up for 8-11 CG iterations; one Gauss-Seidel sweep down and one up cost less
     // than symmetric sweeps at both.
-    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);  // aggressive coarsening on the finest level
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i interpolation
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.5);
-    HYPRE_BoomerAMGSetCycleRelaxType(amg_, 3, 1);  // down: forward Gauss-Seidel sweep
-    HYPRE_BoomerAMGSetCycleRelaxType(amg_, 4, 2);  // up: backward sweep (the cycle is symmetric)
-    HYPRE_BoomerAMGSetCycleRelaxType(amg_, 9, 3);  // coarsest level: direct solve
-    HYPRE_BoomerAMGSetRelaxOrder(amg_, 0);
-    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
-    if (HYPRE_BoomerAMGSetup(amg_, par_a_, par_b_, par_x_) != 0) {
+    HYPRE_BoomerAMGSetCoarsenType(h.amg, 10);  // HMIS
+    HYPRE_BoomerAMGSetAggNumLevels(h.amg, 1);  // aggressive coarsening on the finest level
+    HYPRE_BoomerAMGSetInterpType(h.amg, 6);    // extended+i interpolation
+    HYPRE_BoomerAMGSetPMaxElmts(h.amg, 4);
+    HYPRE_BoomerAMGSetStrongThreshold(h.amg, 0.5);
+    HYPRE_BoomerAMGSetCycleRelaxType(h.amg, 3, 1);  // down: forward Gauss-Seidel sweep
+    HYPRE_BoomerAMGSetCycleRelaxType(h.amg, 4, 2);  // up: backward sweep (the cycle is symmetric)
+    HYPRE_BoomerAMGSetCycleRelaxType(h.amg, 9, 3);  // coarsest level: direct solve
+    HYPRE_BoomerAMGSetRelaxOrder(h.amg, 0);
+    HYPRE_BoomerAMGSetNumSweeps(h.amg, 1);
+    if (HYPRE_BoomerAMGSetup(h.amg, par_a, par_b, par_x) != 0) {
       HYPRE_ClearAllErrors();
       throw std::runtime_error("hypre BoomerAMG set-up failed on the pressure matrix");
     }
-    // The cycle itself runs in hywave (multigrid_cycle.hpp): copy the hierarchy out of hypre's
-    // set-up and free hypre's objects. One process: every matrix lives in its diagonal block.
-    auto* data = reinterpret_cast<hypre_ParAMGData*>(amg_);
-    const int levels = hypre_ParAMGDataNumLevels(data);
-    std::vector<CsrMatrix> a_levels, p_levels;
-    for (int l = 0; l < levels; ++l) {
-      a_levels.push_back(diagonal_block(hypre_ParAMGDataAArray(data)[l]));
-      if (l + 1 < levels) p_levels.push_back(diagonal_block(hypre_ParAMGDataPArray(data)[l]));
+    // One process: every matrix of the hierarchy lives in its diagonal block.
+    auto* data = reinterpret_cast<hypre_ParAMGData*>(h.amg);
+    const int num_levels = hypre_ParAMGDataNumLevels(data);
+    for (int l = 0; l < num_levels; ++l) {
+      levels.push_back(diagonal_block(hypre_ParAMGDataAArray(data)[l]));
+      if (l + 1 < num_levels)
+        interpolations.push_back(diagonal_block(hypre_ParAMGDataPArray(data)[l]));
     }
-    release();
-    n_ = static_cast<HYPRE_Int>(a.rows);
-    cycle_.build(std::move(a_levels), std::move(p_levels));
   }
 
   /// The diagonal block of a ParCSR matrix of this process (the whole matrix: one process).
   static CsrMatrix diagonal_block(hypre_ParCSRMatrix* m) {
     if (hypre_CSRMatrixNumCols(hypre_ParCSRMatrixOffd(m)) != 0)
-      throw std::runtime_error("hypre's AMG hierarchy has off-process columns in a one-process run");
+      throw std::runtime_error(
+          "hypre's AMG hierarchy has off-process columns in a one-process run");
     const hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(m);
     const HYPRE_Int rows = hypre_CSRMatrixNumRows(d);
     const HYPRE_Int* ri = hypre_CSRMatrixI(d);
@@ -281,25 +298,14 @@ class HypreAmg final : public Preconditioner {
     return c;
   }
 
-  /// z = one V-cycle applied to r (both of the hierarchy's size n_).
-  void v_cycle(const double* r, double* z) {
-    cycle_.apply(std::span<const double>(r, std::size_t(n_)), std::span<double>(z, std::size_t(n_)));
-  }
-
-  void make_vector(HYPRE_IJVector& ij, HYPRE_ParVector& par) {
-    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n_ - 1, &ij);
+  static HYPRE_ParVector make_vector(HYPRE_Int n, HYPRE_IJVector& ij) {
+    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &ij);
     HYPRE_IJVectorSetObjectType(ij, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(ij);
     HYPRE_IJVectorAssemble(ij);
+    HYPRE_ParVector par = nullptr;
     HYPRE_IJVectorGetObject(ij, reinterpret_cast<void**>(&par));
-  }
-  void release() {
-    if (amg_) HYPRE_BoomerAMGDestroy(amg_), amg_ = nullptr;
-    if (ij_a_) HYPRE_IJMatrixDestroy(ij_a_), ij_a_ = nullptr;
-    if (ij_b_) HYPRE_IJVectorDestroy(ij_b_), ij_b_ = nullptr;
-    if (ij_x_) HYPRE_IJVectorDestroy(ij_x_), ij_x_ = nullptr;
-    n_ = 0;
-    cycle_.clear();
+    return par;
   }
 
   int reuse_;  ///< solves one hierarchy serves at most
@@ -308,14 +314,6 @@ class HypreAmg final : public Preconditioner {
   bool mapped_ = false;                      ///< rows differ from the hierarchy's: gather/scatter
   std::vector<std::int32_t> old_row_of_key_, old_of_new_;
   std::vector<double> inv_diag_, r_old_, z_old_;
-  HYPRE_Int n_ = 0;
-  HYPRE_IJMatrix ij_a_ = nullptr;
-  HYPRE_ParCSRMatrix par_a_ = nullptr;
-  HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
-  HYPRE_ParVector par_b_ = nullptr, par_x_ = nullptr;
-  HYPRE_Solver amg_ = nullptr;
-  std::vector<HYPRE_Int> ncols_, offd_;
-  std::vector<HYPRE_BigInt> rows_, cols_;
   VCycle cycle_;                          ///< the hierarchy of the last set-up
   CsrMatrix setup_a_;                     ///< the matrix of the last set-up
   std::vector<std::int64_t> setup_keys_;  ///< and its row keys

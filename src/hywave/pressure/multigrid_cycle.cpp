@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hywave/util/parallel.hpp"
+
 namespace hywave::pressure {
 
 namespace {
@@ -18,9 +20,6 @@ int threads_for(std::size_t n) {
   const int t = omp_get_max_threads();
   return n >= kMinRowsPerThread * std::size_t(std::max(t, 1)) ? t : 1;
 }
-
-/// Block [begin, end) of thread `t` of `nt` over n rows (the same split for every sweep).
-inline std::size_t block_begin(std::size_t n, int t, int nt) { return n * t / nt; }
 
 /// x = (D + L_B)^-1 b, forward Gauss-Seidel from a zero guess (L_B: the strictly lower part
 /// within each thread's block; columns outside it read the zero guess), then the residual
@@ -36,7 +35,7 @@ void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mi
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const std::size_t lo = block_begin(n, t, nt), hi = block_begin(n, t + 1, nt);
+    const std::size_t lo = par::block_begin(n, t, nt), hi = par::block_begin(n, t + 1, nt);
     for (std::size_t i = lo; i < hi; ++i) {
       if (inv_d[i] == 0.0) {
         x[i] = 0.0;
@@ -78,7 +77,7 @@ void backward_sweep(const M& a, const std::vector<std::uint32_t>& mid,
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const std::size_t lo = block_begin(n, t, nt), hi = block_begin(n, t + 1, nt);
+    const std::size_t lo = par::block_begin(n, t, nt), hi = par::block_begin(n, t + 1, nt);
     for (std::size_t i = hi; i-- > lo;) {
       if (inv_d[i] == 0.0) {
         x[i] = old[i];
@@ -188,19 +187,19 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
       check_csr(p[l], a[l + 1].rows, "interpolation " + std::to_string(l));
     }
   }
-  // The coarsest matrix, dense, for its direct solve.
+  // The coarsest matrix, dense, for its direct solve (the rcond test of bem/solver.cpp).
   const CsrMatrix& c = a.back();
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(Eigen::Index(c.rows), Eigen::Index(c.rows));
   for (std::size_t i = 0; i < c.rows; ++i)
     for (std::uint32_t k = c.row_start[i]; k < c.row_start[i + 1]; ++k)
       dense(Eigen::Index(i), Eigen::Index(c.col[k])) += c.val[k];
-  if (c.rows > 0 && !Eigen::FullPivLU<Eigen::MatrixXd>(dense).isInvertible())
+  coarse_.compute(dense);
+  if (c.rows > 0 && !(coarse_.rcond() > 1e-14))
     throw std::invalid_argument("multigrid: the coarsest matrix is singular");
   levels_.resize(a.size());
   for (std::size_t l = 0; l < a.size(); ++l) {
     Level& v = levels_[l];
     const std::size_t n = a[l].rows;
-    v.rows = n;
     v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
     if (l + 1 < levels_.size()) {
       split_rows(a[l], v.mid, v.inv_d);
@@ -210,8 +209,6 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
       v.r = to_single(std::move(r));
     }
   }
-  coarse_.compute(dense);
-  coarse_rhs_.resize(Eigen::Index(c.rows));
 }
 
 void VCycle::apply(std::span<const double> b, std::span<double> x) {
@@ -224,11 +221,11 @@ void VCycle::apply(std::span<const double> b, std::span<double> x) {
 
 void VCycle::cycle(std::size_t l) {
   Level& v = levels_[l];
-  const std::size_t n = v.rows;
-  if (l + 1 == levels_.size()) {  // coarsest: exact solve
-    for (std::size_t i = 0; i < n; ++i) coarse_rhs_[Eigen::Index(i)] = v.b[i];
-    const Eigen::VectorXd s = coarse_.solve(coarse_rhs_);
-    for (std::size_t i = 0; i < n; ++i) v.x[i] = s[Eigen::Index(i)];
+  const std::size_t n = v.b.size();
+  if (l + 1 == levels_.size()) {  // coarsest: exact solve, in place (no allocation)
+    const auto rows = Eigen::Index(n);
+    Eigen::Map<Eigen::VectorXd>(v.x.data(), rows) =
+        coarse_.solve(Eigen::Map<const Eigen::VectorXd>(v.b.data(), rows));
     return;
   }
   Level& c = levels_[l + 1];

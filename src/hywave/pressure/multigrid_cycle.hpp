@@ -51,14 +51,13 @@ class VCycle {
   void build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p);
   /// x = M^-1 b, with b and x of size rows().
   void apply(std::span<const double> b, std::span<double> x);
-  std::size_t rows() const { return levels_.empty() ? 0 : levels_[0].rows; }
+  std::size_t rows() const { return levels_.empty() ? 0 : levels_[0].b.size(); }
   int num_levels() const { return static_cast<int>(levels_.size()); }
   bool empty() const { return levels_.empty(); }
   void clear() { levels_.clear(); }
 
  private:
   struct Level {
-    std::size_t rows = 0;
     /// A_l without its diagonal, each row's strictly lower entries first, then its strictly
     /// upper ones (from mid[i] on); empty on the coarsest level (solved densely).
     CsrMatrixF a;
@@ -69,8 +68,7 @@ class VCycle {
   };
   void cycle(std::size_t l);
   std::vector<Level> levels_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> coarse_;
-  Eigen::VectorXd coarse_rhs_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> coarse_;  ///< the coarsest level's factorization
 };
 
 }  // namespace hywave::pressure

@@ -46,8 +46,9 @@ bool amg_available();
 /// One V-cycle on the hierarchy hypre's BoomerAMG builds from A's sparse part
 /// (LinearOperator::sparse_part): HMIS coarsening (aggressive on the finest level), extended+i
 /// interpolation, a forward Gauss-Seidel sweep down and a backward one up, so the cycle is a
-/// symmetric positive definite map; the cycle runs threaded in hywave (multigrid_cycle.hpp). Throws std::runtime_error when hywave was built without hypre, std::invalid_argument at
-/// set-up when the operator has no sparse part. When the operator gives row_keys, one hierarchy
+/// symmetric positive definite map; the cycle runs threaded in hywave (multigrid_cycle.hpp).
+/// Throws std::runtime_error when hywave was built without hypre, std::invalid_argument at set-up
+/// when the operator has no sparse part. When the operator gives row_keys, one hierarchy
 /// serves up to `reuse` consecutive solves (amg_preconditioner.cpp).
 std::unique_ptr<Preconditioner> make_amg_preconditioner(int reuse);
 

@@ -8,6 +8,13 @@
 
 namespace hywave::par {
 
+/// First index of the contiguous block t of nt over n items, the fixed split of every loop that
+/// must be reproducible for a given thread count: block t is [block_begin(n, t, nt),
+/// block_begin(n, t + 1, nt)).
+inline std::size_t block_begin(std::size_t n, int t, int nt) {
+  return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+}
+
 /// sum_{i<n} f(i), reproducible for a given thread count.
 template <class F>
 double sum(std::size_t n, F f) {
@@ -18,7 +25,7 @@ double sum(std::size_t n, F f) {
   {
     const int t = omp_get_thread_num();
     const int T = omp_get_num_threads();
-    const std::size_t b = n * t / T, e = n * (t + 1) / T;
+    const std::size_t b = block_begin(n, t, T), e = block_begin(n, t + 1, T);
     double s = 0.0;
     for (std::size_t i = b; i < e; ++i) s += f(i);
     partial[t] = s;
