@@ -335,6 +335,53 @@ void BM_StreamTriad(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * std::int64_t(n) * 24);
 }
 
+/// What a second thread can give at most on this machine, without memory traffic: every thread
+/// runs 16 independent multiply-add chains in registers (no loads or stores), so the work is
+/// bound by the core's floating-point units alone. Two threads on two cores do twice the work of
+/// one in the same time; two threads sharing one physical core (the two hardware threads of an
+/// SMT core, which a virtual machine may present as two CPUs) do about as much as one. Counted as
+/// 2 flops per multiply-add; compare items per second at 1 and 2 threads.
+void BM_ComputeCeiling(benchmark::State& state) {
+  const long iters = 1L << 22;
+  for (auto _ : state) {
+    double total = 0.0;
+#pragma omp parallel reduction(+ : total)
+    {
+      double x[16];
+      for (int k = 0; k < 16; ++k) x[k] = 1.0 + 1e-3 * k + 1e-2 * omp_get_thread_num();
+      const double m = 0.999999, a = 1e-6;
+      for (long it = 0; it < iters; ++it)
+        for (int k = 0; k < 16; ++k) x[k] = x[k] * m + a;
+      for (int k = 0; k < 16; ++k) total += x[k];
+    }
+    benchmark::DoNotOptimize(total);
+  }
+  state.SetItemsProcessed(state.iterations() * iters * 16 * 2 * omp_get_max_threads());
+}
+
+/// The STREAM triad on arrays of a given size per thread (the argument: the three arrays' KiB per
+/// thread), repeated: the bandwidth a second thread adds where the working set lives in a cache.
+/// 384 KiB per thread sits in each core's L2; 6 MiB per thread (a 25,000-particle PPE hierarchy
+/// in the AMG cycle's float storage is about that) in the shared L3, if the machine's L3 is
+/// really there for it; compare with BM_StreamTriad (memory).
+void BM_CacheTriad(benchmark::State& state) {
+  const std::size_t per_thread = std::size_t(state.range(0)) * 1024 / 24;
+  const std::size_t n = per_thread * std::size_t(omp_get_max_threads());
+  const int reps = int(std::max<std::size_t>(1, (std::size_t(1) << 24) / n));
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const double scalar = 3.0;
+  for (auto _ : state) {
+#pragma omp parallel
+    for (int rep = 0; rep < reps; ++rep) {
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + scalar * c[i];
+    }
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * std::int64_t(n) * 24 * reps);
+}
+
 /// One output frame of a long hybrid run's interface.csv (500 nodes, rows t,x,phi,u,w) added and
 /// flushed after `frames` frames are already in the file: io::CsvWriter appends, so the time per
 /// frame must not grow with the file (it rewrote the whole file at each flush before, a cost
@@ -381,6 +428,9 @@ BENCHMARK_CAPTURE(BM_PpeSolve, cg_amg, "cg_amg")->Apply(mps_sizes);
 BENCHMARK(BM_MpsStep)->Apply(mps_sizes);
 BENCHMARK(BM_PpeMatvec)->Apply(mps_sizes);
 BENCHMARK(BM_StreamTriad)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CacheTriad)->ArgName("KiB_per_thread")->Arg(384)->Arg(6144)->UseRealTime()->Unit(
+    benchmark::kMillisecond);
+BENCHMARK(BM_ComputeCeiling)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BemSolve)->Apply(bem_sizes);
 BENCHMARK(BM_BemVelocityResponse)->Apply(bem_sizes);
 BENCHMARK(BM_CsvFrameFlush)->ArgName("frames")->Arg(10)->Arg(2000)->UseRealTime()->Unit(

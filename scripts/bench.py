@@ -607,10 +607,35 @@ def profile_section(prof, micro, quick):
                 lines.append(f"- {t} thread(s), {size}: the PPE matrix-vector product moves at least "
                              f"{mv / 1e9:.2f} GB/s, {100 * mv / triad:.0f} % of the STREAM triad's "
                              f"{triad / 1e9:.2f} GB/s.")
+    # What a second thread can give at most on this machine: compute alone, cache and memory
+    # bandwidth, each at 2 threads against 1.
+    ceiling = []
+    if 1 in micro and 2 in micro:
+        for label, name, size, key in (
+                ("compute (BM_ComputeCeiling: multiply-adds in registers)", "BM_ComputeCeiling", "",
+                 "items_per_second"),
+                ("L2-sized triad (BM_CacheTriad, 384 KiB per thread)", "BM_CacheTriad",
+                 "KiB_per_thread:384", "bytes_per_second"),
+                ("L3-sized triad (BM_CacheTriad, 6 MiB per thread)", "BM_CacheTriad",
+                 "KiB_per_thread:6144", "bytes_per_second"),
+                ("memory triad (BM_StreamTriad, 96 MiB)", "BM_StreamTriad", "", "bytes_per_second"),
+                ("PPE matrix-vector product, 160k fluid", "BM_PpeMatvec", "fluid:160000",
+                 "bytes_per_second"),
+                ("whole MPS step, 10k fluid (BM_MpsStep)", "BM_MpsStep", "fluid:10000",
+                 "items_per_second"),
+                ("whole MPS step, 40k fluid (BM_MpsStep)", "BM_MpsStep", "fluid:40000",
+                 "items_per_second")):
+            one, two = micro_value(micro, 1, name, size, key), micro_value(micro, 2, name, size, key)
+            if one and two:
+                ceiling.append(f"| {label} | {two / one:.2f}x |")
     top = ranked[0][0] if ranked else "?"
     out += [f"**The limit now:** {top} ({ranked[0][1]:.0f} % of the samples)." if ranked else ""]
     out += ["", "Memory bandwidth (bench/micro_benchmarks.cpp, BM_PpeMatvec and BM_StreamTriad):", ""]
     out += lines or ["- not measured (micro-benchmarks missing)."]
+    if ceiling:
+        out += ["", "What the second thread gives (throughput at 2 threads over 1 thread; the "
+                "first four are the machine's ceilings: a phase bound by that resource cannot "
+                "scale better):", "", "| kernel | 2 threads / 1 thread |", "|---|---:|"] + ceiling
     out += ["", "The AMG V-cycle (Gauss-Seidel sweeps, matrix products on each level) streams the "
             "same matrix entries as the product and so is bound by the same bandwidth; the set-up "
             "(coarsening, Galerkin products) is integer- and allocation-heavy rather than "

@@ -55,6 +55,52 @@ class GodaSuzuki(unittest.TestCase):
         self.assertFalse(waves.goda_suzuki(t, e1, e2, period, half * 1.01, depth)["spacing_ok"])
 
 
+class ReflectionArray(unittest.TestCase):
+    """waves.separate_array on synthetic gauge arrays: a wave whose wavenumber is 3 % off
+    linear theory and which loses 4 % of its height per wavelength, with a 4 % reflection."""
+
+    def amplitudes(self, kr, dk=0.03, loss=0.04, noise=0.0, seed=0):
+        period, depth = 0.79, 0.3
+        k_lin = waves.dispersion(period, depth)["k"]
+        k = k_lin * (1 + dk)
+        alpha = -math.log(1 - loss) * k / (2 * math.pi)  # amplitude decay rate [1/m]
+        x = np.arange(0.6, 1.55 + 1e-9, 0.05)
+        xm = 0.5 * (x.min() + x.max())
+        inc = 0.015 * np.exp(1j * k * x - alpha * (x - xm))
+        ref = kr * 0.015 * np.exp(-1j * k * x + alpha * (x - xm) + 1.1j)
+        rng = np.random.default_rng(seed)
+        z = inc + ref + noise * (rng.standard_normal(x.size) + 1j * rng.standard_normal(x.size))
+        return x, z, k_lin, k, alpha
+
+    def test_recovers_reflection_wavenumber_and_decay(self):
+        for kr in (0.0, 0.02, 0.04, 0.1):
+            x, z, k_lin, k, alpha = self.amplitudes(kr)
+            r = waves.separate_array(x, z, k_lin)
+            self.assertAlmostEqual(r["kr"], kr, delta=1e-4)
+            self.assertAlmostEqual(r["incident"], 0.015, delta=1e-6)
+            self.assertAlmostEqual(r["k"] / k, 1.0, delta=1e-5)
+            self.assertAlmostEqual(r["decay_rate"] / alpha, 1.0, delta=1e-3)
+            self.assertLess(r["residual"], 1e-6)
+
+    def test_linear_wavenumber_reads_the_error_as_reflection(self):
+        # the same array analysed with the linear k and no decay: kr is wrong by more than the
+        # 1 % that fitting k removes
+        x, z, k_lin, _, _ = self.amplitudes(0.0)
+        r = waves.separate_array(x, z, k_lin, fit_k=False)
+        self.assertGreater(r["kr"], 0.01)
+
+    def test_noise_gives_the_stated_uncertainty(self):
+        # with N gauges and complex noise of rms sigma per gauge (the fit's residual), kr scatters
+        # by about sigma / (a sqrt(N)), the least-squares error of R; no bias
+        errs = []
+        for seed in range(40):
+            x, z, k_lin, _, _ = self.amplitudes(0.04, noise=0.0005, seed=seed)
+            errs.append(waves.separate_array(x, z, k_lin)["kr"] - 0.04)
+        bound = 0.0005 * math.sqrt(2) / (0.015 * math.sqrt(len(x)))
+        self.assertLess(np.sqrt(np.mean(np.square(errs))), 1.5 * bound)
+        self.assertLess(abs(np.mean(errs)), 0.5 * bound)
+
+
 class PressureNoise(unittest.TestCase):
     """waves.pressure_residuals: a smooth wave field leaves (almost) nothing; added noise is
     recovered at its RMS."""

@@ -46,7 +46,8 @@ import bodies  # noqa: E402
 from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
-         "damping", "interface_depth", "interface", "channel_options", "long_channel"]
+         "damping", "interface_depth", "interface", "channel_options", "long_channel",
+         "absorber"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -94,6 +95,9 @@ SETTINGS = {
         # height is complete only 3-4 periods after the group velocity's arrival (measured), so
         # each gauge's window starts 4 periods after it
         "long_channel": {"end": 24.0, "spacing": 0.01, "margin_periods": 4.0},
+        # the window: from when the wave reflected at the far wall has passed the array, plus
+        # 4 periods (the train's front spreads), then 10 periods
+        "absorber": {"spacing": 0.01, "margin_periods": 4.0, "window_periods": 10},
         "channel_options": {"end": 10.0, "spacing": 0.01,
                             # a second case (e.g. examples/channel_T0.7_h0.5.yaml) gets only
                             # the rows of CHANNEL_OPTIONS in second_rows
@@ -113,6 +117,7 @@ SETTINGS = {
         "interface_depth": {"end": 7.0, "spacing": 0.025, "depths": [0.15, 0.25]},
         "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
         "long_channel": {"end": 10.0, "spacing": 0.025, "margin_periods": 4.0},
+        "absorber": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
         "channel_options": {"end": 7.0, "spacing": 0.025,
                             "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": [],
                             "repeat": False},
@@ -121,34 +126,51 @@ SETTINGS = {
 
 # The options on the hybrid channel (issue 6's table): label, --set overrides.
 CHANNEL_OPTIONS = [
-    ("hybrid, defaults", {}),
-    ("interface.dummy_velocity = potential", {"interface.dummy_velocity": "potential"}),
-    ("dummy_velocity = potential, interface.relaxation = slow",
-     {"interface.dummy_velocity": "potential", "interface.relaxation": "slow"}),
+    ("hybrid, defaults (dummy_velocity = potential, relaxation = slow)", {}),
+    ("dummy_velocity = row, relaxation = ends (the defaults before)",
+     {"interface.dummy_velocity": "row", "interface.relaxation": "ends"}),
+    ("interface.relaxation = ends", {"interface.relaxation": "ends"}),
     ("mps.shifting = fickian", {"mps.shifting": "fickian"}),
 ]
 # The long channel's rows: label, --set overrides.
 LONG_CHANNEL_OPTIONS = [
-    ("hybrid, defaults", {}),
-    ("dummy_velocity = potential, interface.relaxation = slow",
-     {"interface.dummy_velocity": "potential", "interface.relaxation": "slow"}),
+    ("hybrid, defaults (dummy_velocity = potential, relaxation = slow)", {}),
+    ("dummy_velocity = row, relaxation = ends (the defaults before)",
+     {"interface.dummy_velocity": "row", "interface.relaxation": "ends"}),
 ]
 
 # The long channel's reflection check: Goda-Suzuki gauge pairs (first gauge x, second x + dx) in
 # front of the absorber (which starts at 8.0 m).
 LONG_REFLECTION_X = [6.5, 7.0, 7.5]
 LONG_REFLECTION_DX = 0.4
+# ... and the array method's gauges (one wavelength in front of the zone)
+LONG_REFLECTION_ARRAY = (6.4, 7.9)
+
+# The absorber's reflection (issue 6: kr under 5 % for kh = 1-3): examples/piston_reflection.yaml
+# at each kh in h = 0.3 m (label, kh, absorber --set overrides). The tank is 0.6 m + 2.75
+# wavelengths (gauges over one wavelength from 0.6 m, a quarter wavelength of gap, the zone's
+# 1.5 wavelengths).
+ABSORBER_DEPTH = 0.3
+ABSORBER_KH = [1.0, 2.0, 3.0]
+# Rows: label, run-name prefix, --set overrides (the wave maker and the zone).
+ABSORBER_OPTIONS = [("piston, default zone", "absorber", {}),
+                    ("flap (hinge at the bottom), default zone", "absorber_flap",
+                     {"wavemaker.type": "flap"})]
+ABSORBER_TARGET_H = 0.03    # the example's Biesel target height [m]
+BIESEL_TOL = 0.05           # issue 6: piston and flap heights within 5 % of the Biesel target
+ABSORBER_KR_MAX = 0.05
 
 # The run-to-run scatter of the height decay: the potential row again with dt_max 1 % smaller
 # (a change that should not matter).
-CHANNEL_REPEAT = ("dummy_velocity = potential, time.dt_max = 0.99e-3 (repeat)",
-                  {"interface.dummy_velocity": "potential", "time.dt_max": 0.00099})
+CHANNEL_REPEAT = ("defaults, time.dt_max = 0.99e-3 (repeat)", {"time.dt_max": 0.00099})
 
 # Issue 6's study of the options that damp (or pump) a wave, on the sloshing tank: each row is
 # examples/sloshing.yaml with these --set overrides (label, overrides).
 DAMPING_OPTIONS = [
     ("hybrid, defaults", {}),
-    ("interface.relaxation = everywhere (the default before)", {"interface.relaxation": "everywhere"}),
+    ("interface.dummy_velocity = row, relaxation = ends (the defaults before)",
+     {"interface.dummy_velocity": "row", "interface.relaxation": "ends"}),
+    ("interface.relaxation = everywhere", {"interface.relaxation": "everywhere"}),
     ("interface.relaxation_time = 0 (no relaxation)", {"interface.relaxation_time": 0}),
     ("interface.smoothing = running_average (the paper's)", {"interface.smoothing": "running_average"}),
     ("interface.smoothing = savitzky_golay", {"interface.smoothing": "savitzky_golay"}),
@@ -1446,6 +1468,135 @@ def validate_long_channel(r, figdir):
     return lines
 
 
+def absorber_case(kh, depth=ABSORBER_DEPTH, g=9.81):
+    """The piston_reflection set-up at kh: period, wavelength, tank length and the gauges."""
+    k = kh / depth
+    period = 2 * math.pi / math.sqrt(g * k * math.tanh(kh))
+    th = waves.dispersion(period, depth, g)
+    L = th["wavelength"]
+    length = round(0.6 + 2.75 * L, 2)
+    x_hi = round(0.6 + round(L / 0.05) * 0.05, 2)
+    return {"period": round(period, 4), "wavelength": L, "cg": th["cg"], "length": length,
+            "x_hi": x_hi}
+
+
+def validate_absorber(r, figdir):
+    """Issue 6: the absorbing zone's reflection coefficient for kh = 1-3 (piston waves, pure MPS),
+    and with the same array method in front of the long hybrid channel's zone."""
+    cfg = SETTINGS[r.mode]["absorber"]
+    case_file = "examples/piston_reflection.yaml"
+    lines = ["## Absorbing zone: reflection for kh = 1-3; piston and flap heights", "",
+             f"`{case_file}`: regular piston and flap waves in h = {ABSORBER_DEPTH:g} m, Biesel target "
+             f"height 30 mm, pure MPS at l0 = {cfg['spacing']} m, for kh = "
+             f"{', '.join(f'{k:g}' for k in ABSORBER_KH)} (the period set for kh). The tank is 0.6 m "
+             "+ 2.75 wavelengths: gauges every 0.05 m over one wavelength from 0.6 m, a quarter "
+             "wavelength of gap, then the zone (by default the last 1.5 wavelengths, strength 2 "
+             "omega at the wall). The incident and reflected waves are separated by least squares "
+             "over the gauge array (Mansard & Funke 1980, the array form of Goda & Suzuki's two "
+             "gauges; scripts/waves.py, `reflection_array`), the complex wavenumber fitted to the "
+             "array (so that the simulation's own wavelength error and its height loss along the "
+             "array are not read as reflection), over a window from when the wave reflected at "
+             f"the far wall has passed the first gauge, plus {cfg['margin_periods']:g} periods "
+             f"(the train's front spreads), for {cfg['window_periods']} periods. The residual is "
+             "the rms misfit of the gauges' harmonic amplitudes, relative to the incident "
+             "amplitude: with N gauges, kr's own uncertainty is about residual / sqrt(N) (the "
+             "least-squares error of the reflected amplitude; scripts/test_waves.py). "
+             f"Targets (issue 6): kr under {100 * ABSORBER_KR_MAX:.0f} %; the incident height "
+             f"(at the array's middle, one to two wavelengths from the paddle) within "
+             f"{100 * BIESEL_TOL:.0f} % of the Biesel target.", ""]
+    jobs = []
+    for label, prefix, sets in ABSORBER_OPTIONS:
+        for kh in ABSORBER_KH:
+            a = absorber_case(kh)
+            t_end = (2 * a["period"] + (2 * a["length"] - 0.6) / a["cg"]
+                     + (cfg["margin_periods"] + cfg["window_periods"]) * a["period"])
+            run_sets = dict(sets, spacing=cfg["spacing"])
+            run_sets.update({"wavemaker.period": a["period"], "geometry.channel.length": a["length"],
+                             "gauges.to": a["x_hi"]})
+            name = f"{prefix}_kh{kh:g}_spacing{cfg['spacing']:g}"
+            jobs.append(((label, kh, a), name, run_sets, round(t_end + 0.02, 2)))
+    # the longest runs first, so that the jobs share the cores to the end
+    order = sorted(range(len(jobs)), key=lambda i: -jobs[i][0][2]["length"])
+    done = run_jobs(r, [jobs[i] for i in order], lambda j: (j[1], case_file, j[3], j[2]))
+    results = [None] * len(jobs)
+    for i, res in zip(order, done):
+        results[i] = res
+    lines += ["| wave maker, zone | kh | period | wavelength | gauges | window | incident H (vs "
+              f"Biesel {1e3 * ABSORBER_TARGET_H:g} mm) | k fitted vs linear | "
+              "height decay per wavelength | residual | kr | result | wall time |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|"]
+    plot = []
+    for ((label, kh, a), name, sets, end), (outdir, summ, cmd) in results:
+        msg = run_failure(summ)
+        if msg is not None:
+            lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | failed: {msg} | - |")
+            continue
+        try:
+            res = waves.reflection_array(outdir, 0.6, a["x_hi"],
+                                         margin_periods=cfg["margin_periods"])
+        except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
+            lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | analysis: {e} | - |")
+            continue
+        decay = 1 - math.exp(-2 * math.pi * res["decay_rate"] / res["k"])
+        ok = res["kr"] < ABSORBER_KR_MAX
+        h_err = 2 * res["incident"] / ABSORBER_TARGET_H - 1
+        h_ok = abs(h_err) <= BIESEL_TOL
+        lines.append(f"| {label} | {kh:g} | {a['period']:.4f} s | {a['wavelength']:.3f} m | "
+                     f"{res['gauges']} ({res['x_range'][0]:.2f}-{res['x_range'][1]:.2f} m) | "
+                     f"{res['window'][0]:.1f}-{res['window'][1]:.1f} s | "
+                     f"{2e3 * res['incident']:.1f} mm ({100 * h_err:+.1f} %, {pf(h_ok)}) | "
+                     f"{100 * (res['k'] / res['k_linear'] - 1):+.1f} % | "
+                     f"{100 * decay:+.1f} % | {100 * res['residual']:.1f} % | "
+                     f"{100 * res['kr']:.1f} ± {100 * res['residual'] / math.sqrt(res['gauges']):.1f} % | "
+                     f"{pf(ok)} | {fmt_s(summ['wall_time_s'])} |")
+        plot.append((label, kh, res["kr"]))
+    lines += commands_lines(results)
+    # the long hybrid channel (its runs from the long_channel case, if present): the same array
+    # method over the last wavelength before its zone
+    long_rows = []
+    for label, sets in LONG_CHANNEL_OPTIONS:
+        lc = SETTINGS[r.mode]["long_channel"]  # the long_channel case's runs
+        outdir = os.path.join(r.out_base, "long_" + channel_run_name(
+            "examples/channel_T1.0_h0.5_long.yaml", dict(sets, spacing=lc["spacing"])))
+        summ = hywave_io.read_summary(outdir) if os.path.exists(
+            os.path.join(outdir, "summary.json")) else None
+        if run_failure(summ) is not None:
+            continue
+        try:
+            res = waves.reflection_array(outdir, *LONG_REFLECTION_ARRAY,
+                                         margin_periods=cfg["margin_periods"] - 3)
+        except (Exception, SystemExit) as e:  # noqa: BLE001
+            long_rows.append(f"| {label} | analysis: {e} | | | | |")
+            continue
+        decay = 1 - math.exp(-2 * math.pi * res["decay_rate"] / res["k"])
+        long_rows.append(f"| {label} | {res['gauges']} ({res['x_range'][0]:.1f}-"
+                         f"{res['x_range'][1]:.1f} m) | {res['window'][0]:.1f}-{res['window'][1]:.1f} s"
+                         f" | {100 * decay:+.1f} % | {100 * res['residual']:.1f} % | "
+                         f"{100 * res['kr']:.1f} ± {100 * res['residual'] / math.sqrt(res['gauges']):.1f} % |")
+    if long_rows:
+        lines += ["The long hybrid channel (section \"Wave height over five wavelengths\"; kh = "
+                  "2.08, T = 1 s, h = 0.5 m, its zone 2.3 m = 1.5 wavelengths from 8.0 m), the same "
+                  "method over its gauges in front of the zone, the window from the far wall's "
+                  "reflection plus one period to the end of its 24 s run (about 4 periods, so a "
+                  "larger uncertainty):", "",
+                  "| run | gauges | window | height decay per wavelength | residual | kr |",
+                  "|---|---:|---:|---:|---:|---:|"] + long_rows + [""]
+    if plot:
+        fig, ax = plt.subplots(figsize=(5, 3.2))
+        for lab in dict.fromkeys(p[0] for p in plot):
+            pts = [(kh, kr) for l2, kh, kr in plot if l2 == lab]
+            ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=lab)
+        ax.axhline(100 * ABSORBER_KR_MAX, color="k", ls="--", lw=0.8, label="target")
+        ax.set_xlabel("kh")
+        ax.set_ylabel("reflection coefficient kr [%]")
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        ax.set_title("Absorbing zone: reflection of piston waves")
+        lines += save_figure(fig, figdir, "absorber_reflection.png", "reflection against kh")
+    return lines
+
+
 def machine_lines(r):
     cpu = "?"
     try:
@@ -1581,6 +1732,8 @@ def main(argv=None):
                 body += validate_channel_options(r)
             elif name == "long_channel":
                 body += validate_long_channel(r, figdir)
+            elif name == "absorber":
+                body += validate_absorber(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
             r.failures.append((name, f"validate.py error: {type(e).__name__}: {e}"))
             body += [f"## {name}", "", f"**validate.py failed on this case**: `{type(e).__name__}: {e}`", ""]

@@ -15,7 +15,11 @@ at the gauges nearest x = X1 and X2 by the two-gauge method of Goda & Suzuki (19
 window --window T0,T1 (default: from when the wave reflected at the far wall has passed both
 gauges, plus one period, to the end of the record).
 
-Usage: waves.py OUTDIR [--json] [--standing] [--reflection X1,X2 [--window T0,T1]]
+With --reflection-array X1,X2, the same from every gauge in x = X1..X2 by least squares over the
+array (Mansard & Funke 1980), the wavenumber fitted to the array.
+
+Usage: waves.py OUTDIR [--json] [--standing] [--reflection X1,X2 | --reflection-array X1,X2]
+                [--window T0,T1]
 """
 import json
 import math
@@ -23,6 +27,7 @@ import os
 import sys
 
 import numpy as np
+import scipy.optimize
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -139,6 +144,84 @@ def reflection(outdir, x1, x2, window=None):
                          f"than two periods of record (ends at {t[-1]:.2f} s); give --window")
     res = goda_suzuki(t[m], pr[na][m], pr[nb][m], period, xb - xa, depth, g)
     res.update({"x1": xa, "x2": xb, "window": [float(window[0]), float(window[1])]})
+    return res
+
+
+def separate_waves(x, z, k):
+    """Least-squares incident and reflected complex amplitudes (I, R) of a regular wave from its
+    complex harmonic amplitudes z_j at gauges x_j: z_j = I e^{i k x_j} + R e^{-i k x_j} (the
+    convention of goda_suzuki). Returns (I, R, rms residual)."""
+    x = np.asarray(x, dtype=float)
+    M = np.column_stack([np.exp(1j * k * x), np.exp(-1j * k * x)])
+    coef, *_ = np.linalg.lstsq(M, np.asarray(z), rcond=None)
+    res = np.asarray(z) - M @ coef
+    return coef[0], coef[1], float(np.sqrt(np.mean(np.abs(res) ** 2)))
+
+
+def separate_array(x, z, k_linear, fit_k=True):
+    """separate_waves() over a gauge array, with the wavenumber fitted when fit_k: a scan of the
+    real k within 20 % of k_linear for the least residual, then Nelder-Mead over the complex
+    k + i alpha (alpha: the waves' spatial decay rate, the incident wave decaying towards +x and
+    the reflected one towards -x). Returns a dict: incident and reflected amplitudes at the
+    array's middle, kr, k, decay_rate, k_linear, residual (rms misfit relative to the incident
+    amplitude)."""
+    xs = np.asarray(x, dtype=float)
+    k = k_linear
+    if fit_k:
+        ks = np.linspace(0.8 * k_linear, 1.2 * k_linear, 401)
+        k0 = ks[int(np.argmin([separate_waves(xs, z, q)[2] for q in ks]))]
+        opt = scipy.optimize.minimize(lambda v: separate_waves(xs, z, complex(v[0], v[1]))[2],
+                                      [k0, 0.0], method="Nelder-Mead",
+                                      options={"xatol": 1e-7 * k_linear, "fatol": 1e-14})
+        k = complex(opt.x[0], opt.x[1])
+    inc, ref, rms = separate_waves(xs, z, k)
+    # at the array's middle (with a decay rate, I and R are the amplitudes at x = 0)
+    decay = math.exp(-complex(k).imag * 0.5 * (xs.min() + xs.max()))
+    inc_m, ref_m = abs(inc) * decay, abs(ref) / decay
+    return {"incident": inc_m, "reflected": ref_m, "kr": ref_m / inc_m, "k": complex(k).real,
+            "decay_rate": complex(k).imag, "k_linear": k_linear, "residual": rms / inc_m}
+
+
+def reflection_array(outdir, x_lo, x_hi, window=None, margin_periods=1.0, fit_k=True):
+    """Incident and reflected waves over all gauges of OUTDIR in [x_lo, x_hi], by least squares
+    over the array: the multi-gauge form of Goda & Suzuki's two-gauge method (Mansard & Funke
+    1980, "The measurement of incident and reflected spectra using a least squares method",
+    Proc. 17th ICCE), separate_array(). Each gauge's harmonic amplitude at the wave maker's
+    frequency is fitted over the window. With fit_k the complex wavenumber is fitted to the
+    array, so that neither the simulation's own wavelength error (with the linear k a phase error
+    dk x over the array reads as reflection) nor its height loss along the array counts as
+    reflection. Default window: from when the wave reflected at the right wall has passed x_lo
+    (ramp + (2 length - x_lo)/c_g + margin_periods periods) to the end of the record. Returns
+    separate_array's dict with gauges, x_range, span_over_L and window."""
+    with open(os.path.join(outdir, "case.yaml")) as f:
+        case = yaml.safe_load(f)
+    wm = case["wavemaker"]
+    ch = case["geometry"]["channel"]
+    period, depth, length = float(wm["period"]), float(ch["depth"]), float(ch["length"])
+    g = float(case.get("gravity", 9.81))
+    pr = hywave_io.read_probes(outdir)
+    cols = [(gx, n) for gx, n in gauge_columns(pr) if x_lo - 1e-9 <= gx <= x_hi + 1e-9]
+    if len(cols) < 3:
+        raise SystemExit(f"waves.py: fewer than three gauges in [{x_lo}, {x_hi}] m")
+    th = dispersion(period, depth, g)
+    t = pr["t"]
+    if window is None:
+        t0 = (float(wm.get("ramp_periods", 2.0)) * period + (2 * length - x_lo) / th["cg"]
+              + margin_periods * period)
+        window = (t0, t[-1])
+    m = (t >= window[0]) & (t <= window[1])
+    for _, n in cols:
+        m &= np.isfinite(pr[n])
+    if m.sum() < 20 or window[1] - window[0] < 2 * period:
+        raise SystemExit(f"waves.py: the window [{window[0]:.2f}, {window[1]:.2f}] s holds less "
+                         f"than two periods of record (ends at {t[-1]:.2f} s)")
+    omega = 2 * math.pi / period
+    xs = np.array([gx for gx, _ in cols])
+    z = np.array([complex(*harmonic(t[m], pr[n][m], omega)) for _, n in cols])
+    res = separate_array(xs, z, th["k"], fit_k)
+    res.update({"gauges": len(cols), "x_range": [float(xs.min()), float(xs.max())],
+                "span_over_L": float((xs.max() - xs.min()) * res["k"] / (2 * math.pi)),
+                "window": [float(window[0]), float(window[1])]})
     return res
 
 
@@ -330,6 +413,24 @@ def main(argv):
     if len(argv) < 2:
         print(__doc__)
         return 2
+    if "--reflection-array" in argv:
+        x1, x2 = (float(v) for v in argv[argv.index("--reflection-array") + 1].split(","))
+        window = None
+        if "--window" in argv:
+            window = tuple(float(v) for v in argv[argv.index("--window") + 1].split(","))
+        r = reflection_array(argv[1], x1, x2, window)
+        if "--json" in argv:
+            print(json.dumps(r, indent=2))
+            return 0
+        print(f"{r['gauges']} gauges at x = {r['x_range'][0]:.3f}-{r['x_range'][1]:.3f} m "
+              f"({r['span_over_L']:.2f} wavelengths), window [{r['window'][0]:.2f}, "
+              f"{r['window'][1]:.2f}] s: incident H = {2e3 * r['incident']:.2f} mm, reflected H = "
+              f"{2e3 * r['reflected']:.2f} mm, Kr = {r['kr']:.3f}; k = {r['k']:.4f} 1/m "
+              f"({100 * (r['k'] / r['k_linear'] - 1):+.2f} % from linear theory), height decay "
+              f"{100 * (1 - math.exp(-2 * math.pi * r['decay_rate'] / r['k'])):+.2f} % per "
+              f"wavelength, residual "
+              f"{100 * r['residual']:.1f} % of the incident amplitude")
+        return 0
     if "--reflection" in argv:
         x1, x2 = (float(v) for v in argv[argv.index("--reflection") + 1].split(","))
         window = None

@@ -259,14 +259,18 @@ TEST(HybridChannel, SloshingPeriodMatchesLinearTheory) {
 // waves. Pulling the row's offset back is a volume source in phase with the wave pressure, which
 // drains the wave at the amplitude rate sinh(2k(h - d)) / (2 tau sinh(2kh)); with tau = 0.5 s that
 // is 0.14 /s here. Acting everywhere, it must add that drain (within 50 %); acting only at the
-// ends (the default), it must leave the decay within 30 % of that drain of the decay without any
-// relaxation (the mode's antinodes are at the end walls, so some drain remains). The record is
-// 2.5 s (three periods): over 1.7 s the fitted rates moved by up to 0.05 /s with rounding-level
-// changes of the solvers (chaotic particle motion), a third of the drain.
+// ends, it must leave the decay within 30 % of that drain of the decay without any relaxation
+// (the mode's antinodes are at the end walls, so some drain remains). The record is 2.5 s (three
+// periods): over 1.7 s the fitted rates moved by up to 0.05 /s with rounding-level changes of the
+// solvers (chaotic particle motion), a third of the drain. The dummies carry the row's velocity
+// (the test was sized on it; with potential dummies the row alone has no restoring force and
+// the drain is measured against less decay).
 TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
-  const Sloshing none = run_sloshing(2.5, ", relaxation_time: 0");
-  const Sloshing ends = run_sloshing(2.5, ", relaxation_time: 0.5, relaxation: ends");
-  const Sloshing all = run_sloshing(2.5, ", relaxation_time: 0.5, relaxation: everywhere");
+  const Sloshing none = run_sloshing(2.5, ", dummy_velocity: row, relaxation_time: 0");
+  const Sloshing ends =
+      run_sloshing(2.5, ", dummy_velocity: row, relaxation_time: 0.5, relaxation: ends");
+  const Sloshing all =
+      run_sloshing(2.5, ", dummy_velocity: row, relaxation_time: 0.5, relaxation: everywhere");
   ASSERT_EQ(none.lost + ends.lost + all.lost, 0u);
   double amp = 0.0;
   const double omega =
@@ -287,10 +291,11 @@ TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
 // which takes the spurious velocity divergence of the row-copying dummies out of the PPE source
 // and with it most of the standing wave's numerical decay (8 s fits, l0 = 0.01 m: 0.057 /s with
 // the row's velocity, 0.009 /s with potential dummies and relaxation = slow). Over this shorter
-// record the decay with potential dummies must be lower by at least 0.025 /s.
+// record the decay with potential dummies (the defaults) must be lower by at least 0.025 /s than
+// with the dummies copying the row and relaxation at the ends (the defaults before).
 TEST(HybridChannel, PotentialDummiesRemoveMostOfTheWaveDecay) {
-  const Sloshing row = run_sloshing(2.5, "");
-  const Sloshing pot = run_sloshing(2.5, ", dummy_velocity: potential, relaxation: slow");
+  const Sloshing row = run_sloshing(2.5, ", dummy_velocity: row, relaxation: ends");
+  const Sloshing pot = run_sloshing(2.5, "");
   ASSERT_EQ(row.lost + pot.lost, 0u);
   double amp = 0.0;
   const double omega =
@@ -305,7 +310,8 @@ TEST(HybridChannel, PotentialDummiesRemoveMostOfTheWaveDecay) {
 // interface sums to zero; the free relaxation raised the row's mean by about 1.4 mm in the
 // first second of this wave, pushing the end zones back up against the flux there).
 TEST(HybridChannel, ConservedRelaxationMovesNoWaterThroughTheInterface) {
-  const Sloshing r = run_sloshing(1.0, ", relaxation_volume: conserved");
+  const Sloshing r =
+      run_sloshing(1.0, ", dummy_velocity: row, relaxation: ends, relaxation_volume: conserved");
   ASSERT_EQ(r.lost, 0u);
   EXPECT_LT(std::abs(r.row_shift), 1e-4) << "row mean moved by " << r.row_shift << " m";
 }

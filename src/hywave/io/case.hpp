@@ -124,7 +124,7 @@ struct InterfaceSpec {
   /// Where the relaxation acts: "ends" (within relaxation_length of the lower region's ends, the
   /// left one measured from the wave maker's far edge,
   /// tapered), "everywhere", or "slow" (ends, plus elsewhere the offset's running mean).
-  std::string relaxation = "ends";
+  std::string relaxation = "slow";
   double relaxation_length = 0.3;  ///< [m]
   /// "conserved": the relaxation's net volume flux along the row is taken out again evenly
   /// along the whole row, so it moves no water into or out of the particle region; "free":
@@ -133,7 +133,7 @@ struct InterfaceSpec {
   std::string relaxation_volume = "free";
   /// Velocity the row's dummy particles carry (coupling/interface.hpp): "row", the row's velocity
   /// down the whole column; "potential", the lower region's flow continued to each one's depth.
-  std::string dummy_velocity = "row";
+  std::string dummy_velocity = "potential";
   /// Damp the interface potential's waves shorter than ~10 nodes each step (see interface.hpp).
   bool short_wave_damping = true;
   /// Bernoulli equation that integrates the interface potential: "linear" (seed eq. 4,
