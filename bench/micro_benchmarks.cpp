@@ -336,27 +336,30 @@ void BM_StreamTriad(benchmark::State& state) {
 }
 
 /// What a second thread can give at most on this machine, without memory traffic: every thread
-/// runs 16 independent multiply-add chains in registers (no loads or stores), so the work is
-/// bound by the core's floating-point units alone. Two threads on two cores do twice the work of
-/// one in the same time; two threads sharing one physical core (the two hardware threads of an
-/// SMT core, which a virtual machine may present as two CPUs) do about as much as one. Counted as
-/// 2 flops per multiply-add; compare items per second at 1 and 2 threads.
+/// runs 24 independent multiply-add chains in registers (no loads or stores; 12 two-wide vector
+/// chains, enough to keep a core's floating-point multipliers and adders busy through their
+/// latency), so the work is bound by the core's floating-point units alone. Two threads on two
+/// cores do twice the work of one in the same time; two threads sharing one physical core (the
+/// two hardware threads of an SMT core, which a virtual machine may present as two CPUs) do
+/// about as much as one. Counted as 2 flops per multiply-add; compare items per second at 1 and
+/// 2 threads.
 void BM_ComputeCeiling(benchmark::State& state) {
   const long iters = 1L << 22;
   for (auto _ : state) {
     double total = 0.0;
 #pragma omp parallel reduction(+ : total)
     {
-      double x[16];
-      for (int k = 0; k < 16; ++k) x[k] = 1.0 + 1e-3 * k + 1e-2 * omp_get_thread_num();
+      constexpr int kChains = 24;
+      double x[kChains];
+      for (int k = 0; k < kChains; ++k) x[k] = 1.0 + 1e-3 * k + 1e-2 * omp_get_thread_num();
       const double m = 0.999999, a = 1e-6;
       for (long it = 0; it < iters; ++it)
-        for (int k = 0; k < 16; ++k) x[k] = x[k] * m + a;
-      for (int k = 0; k < 16; ++k) total += x[k];
+        for (int k = 0; k < kChains; ++k) x[k] = x[k] * m + a;
+      for (int k = 0; k < kChains; ++k) total += x[k];
     }
     benchmark::DoNotOptimize(total);
   }
-  state.SetItemsProcessed(state.iterations() * iters * 16 * 2 * omp_get_max_threads());
+  state.SetItemsProcessed(state.iterations() * iters * 24 * 2 * omp_get_max_threads());
 }
 
 /// The STREAM triad on arrays of a given size per thread (the argument: the three arrays' KiB per

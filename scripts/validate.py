@@ -17,6 +17,7 @@ is). PASS/FAIL of the metrics never changes the exit status; the report states t
 
 import argparse
 import datetime
+import glob
 import json
 import math
 import os
@@ -36,6 +37,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import yaml  # noqa: E402
 
 import hywave_io  # noqa: E402
 import interface_diagnostics  # noqa: E402
@@ -754,7 +756,7 @@ def validate_channel(r, figdir):
                      {"spacing": cfg["spacing"], "hybrid": "false"}))
     results = run_jobs(r, jobs, lambda j: j)
 
-    rows, analysed = [], {}
+    analysed = {}
     for (name, case_file, end, sets), (outdir, s, cmd) in results:
         res = None
         if s is not None and os.path.exists(os.path.join(outdir, "probes.csv")):
@@ -1551,22 +1553,24 @@ def validate_absorber(r, figdir):
                      f"{pf(ok)} | {fmt_s(summ['wall_time_s'])} |")
         plot.append((label, kh, res["kr"]))
     lines += commands_lines(results)
-    # the long hybrid channel (its runs from the long_channel case, if present): the same array
-    # method over the last wavelength before its zone
+    # the long hybrid channel (the long_channel case's runs, if present): the same array method
+    # over the last wavelength before its zone; each run labelled by its resolved interface
+    # options (the defaults changed after some of these runs were made)
     long_rows = []
-    for label, sets in LONG_CHANNEL_OPTIONS:
-        lc = SETTINGS[r.mode]["long_channel"]  # the long_channel case's runs
-        outdir = os.path.join(r.out_base, "long_" + channel_run_name(
-            "examples/channel_T1.0_h0.5_long.yaml", dict(sets, spacing=lc["spacing"])))
+    for outdir in sorted(glob.glob(os.path.join(r.out_base, "long_channel_T1.0_h0.5_long_*"))):
         summ = hywave_io.read_summary(outdir) if os.path.exists(
             os.path.join(outdir, "summary.json")) else None
         if run_failure(summ) is not None:
             continue
         try:
+            with open(os.path.join(outdir, "case.yaml")) as f:
+                itf = yaml.safe_load(f).get("interface", {})
+            label = (f"dummy_velocity = {itf.get('dummy_velocity', '?')}, relaxation = "
+                     f"{itf.get('relaxation', '?')} ({os.path.basename(outdir)})")
             res = waves.reflection_array(outdir, *LONG_REFLECTION_ARRAY,
                                          margin_periods=cfg["margin_periods"] - 3)
         except (Exception, SystemExit) as e:  # noqa: BLE001
-            long_rows.append(f"| {label} | analysis: {e} | | | | |")
+            long_rows.append(f"| {os.path.basename(outdir)} | analysis: {e} | | | | |")
             continue
         decay = 1 - math.exp(-2 * math.pi * res["decay_rate"] / res["k"])
         long_rows.append(f"| {label} | {res['gauges']} ({res['x_range'][0]:.1f}-"
@@ -1592,7 +1596,7 @@ def validate_absorber(r, figdir):
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
-        ax.set_title("Absorbing zone: reflection of piston waves")
+        ax.set_title("Absorbing zone: reflection of piston and flap waves")
         lines += save_figure(fig, figdir, "absorber_reflection.png", "reflection against kh")
     return lines
 
