@@ -344,12 +344,12 @@ void BM_StreamTriad(benchmark::State& state) {
 /// about as much as one. Counted as 2 flops per multiply-add; compare items per second at 1 and
 /// 2 threads.
 void BM_ComputeCeiling(benchmark::State& state) {
+  constexpr int kChains = 24;
   const long iters = 1L << 22;
   for (auto _ : state) {
     double total = 0.0;
 #pragma omp parallel reduction(+ : total)
     {
-      constexpr int kChains = 24;
       double x[kChains];
       for (int k = 0; k < kChains; ++k) x[k] = 1.0 + 1e-3 * k + 1e-2 * omp_get_thread_num();
       const double m = 0.999999, a = 1e-6;
@@ -359,7 +359,7 @@ void BM_ComputeCeiling(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(total);
   }
-  state.SetItemsProcessed(state.iterations() * iters * 24 * 2 * omp_get_max_threads());
+  state.SetItemsProcessed(state.iterations() * iters * kChains * 2 * omp_get_max_threads());
 }
 
 /// The STREAM triad on arrays of a given size per thread (the argument: the three arrays' KiB per

@@ -145,13 +145,15 @@ LONG_CHANNEL_OPTIONS = [
 # front of the absorber (which starts at 8.0 m).
 LONG_REFLECTION_X = [6.5, 7.0, 7.5]
 LONG_REFLECTION_DX = 0.4
-# ... and the array method's gauges (one wavelength in front of the zone)
+# ... and the array method's gauges (one wavelength in front of the zone), its window from the
+# far wall's reflection plus one period
 LONG_REFLECTION_ARRAY = (6.4, 7.9)
+LONG_REFLECTION_MARGIN = 1.0
 
 # The absorber's reflection (issue 6: kr under 5 % for kh = 1-3): examples/piston_reflection.yaml
-# at each kh in h = 0.3 m (label, kh, absorber --set overrides). The tank is 0.6 m + 2.75
-# wavelengths (gauges over one wavelength from 0.6 m, a quarter wavelength of gap, the zone's
-# 1.5 wavelengths).
+# at each kh of ABSORBER_KH in h = 0.3 m, for each wave maker of ABSORBER_OPTIONS. The tank is
+# 0.6 m + 2.75 wavelengths (gauges over one wavelength from 0.6 m, a quarter wavelength of gap,
+# the zone's 1.5 wavelengths).
 ABSORBER_DEPTH = 0.3
 ABSORBER_KH = [1.0, 2.0, 3.0]
 # Rows: label, run-name prefix, --set overrides (the wave maker and the zone).
@@ -1471,20 +1473,27 @@ def validate_long_channel(r, figdir):
 
 
 def absorber_case(kh, depth=ABSORBER_DEPTH, g=9.81):
-    """The piston_reflection set-up at kh: period, wavelength, tank length and the gauges."""
+    """The piston_reflection set-up at kh: period, wavelength, tank length, the last gauge, and
+    the wave_setup dict of waves.py (the example's ramp of 2 periods)."""
     k = kh / depth
-    period = 2 * math.pi / math.sqrt(g * k * math.tanh(kh))
-    th = waves.dispersion(period, depth, g)
-    L = th["wavelength"]
+    period = round(2 * math.pi / math.sqrt(g * k * math.tanh(kh)), 4)
+    L = 2 * math.pi / k
     length = round(0.6 + 2.75 * L, 2)
-    x_hi = round(0.6 + round(L / 0.05) * 0.05, 2)
-    return {"period": round(period, 4), "wavelength": L, "cg": th["cg"], "length": length,
-            "x_hi": x_hi}
+    return {"period": period, "wavelength": L, "length": length,
+            "x_hi": round(0.6 + round(L / 0.05) * 0.05, 2),
+            "setup": {"period": period, "depth": depth, "length": length, "ramp_periods": 2.0,
+                      "g": g}}
+
+
+def kr_cell(res):
+    """A reflection_array result's kr with its uncertainty, for the report's tables."""
+    return f"{100 * res['kr']:.1f} ± {100 * res['kr_uncertainty']:.1f} %"
 
 
 def validate_absorber(r, figdir):
-    """Issue 6: the absorbing zone's reflection coefficient for kh = 1-3 (piston waves, pure MPS),
-    and with the same array method in front of the long hybrid channel's zone."""
+    """Issue 6: the absorbing zone's reflection coefficient and the wave height against Biesel for
+    kh = 1-3 (piston and flap waves, pure MPS), and the reflection by the same array method in
+    front of the long hybrid channel's zone."""
     cfg = SETTINGS[r.mode]["absorber"]
     case_file = "examples/piston_reflection.yaml"
     lines = ["## Absorbing zone: reflection for kh = 1-3; piston and flap heights", "",
@@ -1510,8 +1519,8 @@ def validate_absorber(r, figdir):
     for label, prefix, sets in ABSORBER_OPTIONS:
         for kh in ABSORBER_KH:
             a = absorber_case(kh)
-            t_end = (2 * a["period"] + (2 * a["length"] - 0.6) / a["cg"]
-                     + (cfg["margin_periods"] + cfg["window_periods"]) * a["period"])
+            t_end = (waves.reflected_arrival(a["setup"], 0.6, cfg["margin_periods"])
+                     + cfg["window_periods"] * a["period"])
             run_sets = dict(sets, spacing=cfg["spacing"])
             run_sets.update({"wavemaker.period": a["period"], "geometry.channel.length": a["length"],
                              "gauges.to": a["x_hi"]})
@@ -1519,10 +1528,9 @@ def validate_absorber(r, figdir):
             jobs.append(((label, kh, a), name, run_sets, round(t_end + 0.02, 2)))
     # the longest runs first, so that the jobs share the cores to the end
     order = sorted(range(len(jobs)), key=lambda i: -jobs[i][0][2]["length"])
-    done = run_jobs(r, [jobs[i] for i in order], lambda j: (j[1], case_file, j[3], j[2]))
-    results = [None] * len(jobs)
-    for i, res in zip(order, done):
-        results[i] = res
+    done = dict(zip(order, run_jobs(r, [jobs[i] for i in order],
+                                    lambda j: (j[1], case_file, j[3], j[2]))))
+    results = [done[i] for i in range(len(jobs))]
     lines += ["| wave maker, zone | kh | period | wavelength | gauges | window | incident H (vs "
               f"Biesel {1e3 * ABSORBER_TARGET_H:g} mm) | k fitted vs linear | "
               "height decay per wavelength | residual | kr | result | wall time |",
@@ -1539,7 +1547,6 @@ def validate_absorber(r, figdir):
         except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
             lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | analysis: {e} | - |")
             continue
-        decay = 1 - math.exp(-2 * math.pi * res["decay_rate"] / res["k"])
         ok = res["kr"] < ABSORBER_KR_MAX
         h_err = 2 * res["incident"] / ABSORBER_TARGET_H - 1
         h_ok = abs(h_err) <= BIESEL_TOL
@@ -1548,9 +1555,9 @@ def validate_absorber(r, figdir):
                      f"{res['window'][0]:.1f}-{res['window'][1]:.1f} s | "
                      f"{2e3 * res['incident']:.1f} mm ({100 * h_err:+.1f} %, {pf(h_ok)}) | "
                      f"{100 * (res['k'] / res['k_linear'] - 1):+.1f} % | "
-                     f"{100 * decay:+.1f} % | {100 * res['residual']:.1f} % | "
-                     f"{100 * res['kr']:.1f} ± {100 * res['residual'] / math.sqrt(res['gauges']):.1f} % | "
-                     f"{pf(ok)} | {fmt_s(summ['wall_time_s'])} |")
+                     f"{100 * res['height_decay_per_wavelength']:+.1f} % | "
+                     f"{100 * res['residual']:.1f} % | {kr_cell(res)} | {pf(ok)} | "
+                     f"{fmt_s(summ['wall_time_s'])} |")
         plot.append((label, kh, res["kr"]))
     lines += commands_lines(results)
     # the long hybrid channel (the long_channel case's runs, if present): the same array method
@@ -1568,15 +1575,14 @@ def validate_absorber(r, figdir):
             label = (f"dummy_velocity = {itf.get('dummy_velocity', '?')}, relaxation = "
                      f"{itf.get('relaxation', '?')} ({os.path.basename(outdir)})")
             res = waves.reflection_array(outdir, *LONG_REFLECTION_ARRAY,
-                                         margin_periods=cfg["margin_periods"] - 3)
+                                         margin_periods=LONG_REFLECTION_MARGIN)
         except (Exception, SystemExit) as e:  # noqa: BLE001
             long_rows.append(f"| {os.path.basename(outdir)} | analysis: {e} | | | | |")
             continue
-        decay = 1 - math.exp(-2 * math.pi * res["decay_rate"] / res["k"])
         long_rows.append(f"| {label} | {res['gauges']} ({res['x_range'][0]:.1f}-"
                          f"{res['x_range'][1]:.1f} m) | {res['window'][0]:.1f}-{res['window'][1]:.1f} s"
-                         f" | {100 * decay:+.1f} % | {100 * res['residual']:.1f} % | "
-                         f"{100 * res['kr']:.1f} ± {100 * res['residual'] / math.sqrt(res['gauges']):.1f} % |")
+                         f" | {100 * res['height_decay_per_wavelength']:+.1f} % | "
+                         f"{100 * res['residual']:.1f} % | {kr_cell(res)} |")
     if long_rows:
         lines += ["The long hybrid channel (section \"Wave height over five wavelengths\"; kh = "
                   "2.08, T = 1 s, h = 0.5 m, its zone 2.3 m = 1.5 wavelengths from 8.0 m), the same "

@@ -113,16 +113,33 @@ def goda_suzuki(t, eta1, eta2, period, dx, depth, g=9.81):
             "k": k, "dx_over_L": dx * k / (2 * math.pi), "spacing_ok": 0.05 < ratio < 0.45}
 
 
-def reflection(outdir, x1, x2, window=None):
-    """goda_suzuki() at the gauges of OUTDIR nearest x1 and x2, period, depth and tank from its
-    case.yaml. Default window: from when the wave reflected at the right wall has passed the
-    farther-back gauge (ramp + (2 length - x)/c_g) plus one period, to the end of the record."""
+def wave_setup(outdir):
+    """The regular-wave channel of a run, from OUTDIR/case.yaml: period, depth, length,
+    ramp_periods, g."""
     with open(os.path.join(outdir, "case.yaml")) as f:
         case = yaml.safe_load(f)
     wm = case["wavemaker"]
     ch = case["geometry"]["channel"]
-    period, depth, length = float(wm["period"]), float(ch["depth"]), float(ch["length"])
-    g = float(case.get("gravity", 9.81))
+    return {"period": float(wm["period"]), "depth": float(ch["depth"]),
+            "length": float(ch["length"]), "ramp_periods": float(wm.get("ramp_periods", 2.0)),
+            "g": float(case.get("gravity", 9.81))}
+
+
+def reflected_arrival(setup, x, margin_periods):
+    """When the steady train, reflected at the right wall, has passed x: ramp + (2 length - x)/c_g
+    + margin_periods periods [s] (setup: wave_setup's dict)."""
+    period = setup["period"]
+    cg = dispersion(period, setup["depth"], setup["g"])["cg"]
+    return ((setup["ramp_periods"] + margin_periods) * period
+            + (2 * setup["length"] - x) / cg)
+
+
+def reflection(outdir, x1, x2, window=None):
+    """goda_suzuki() at the gauges of OUTDIR nearest x1 and x2, period, depth and tank from its
+    case.yaml. Default window: from when the wave reflected at the right wall has passed the
+    farther-back gauge (reflected_arrival) plus one period, to the end of the record."""
+    w = wave_setup(outdir)
+    period, depth, g = w["period"], w["depth"], w["g"]
     pr = hywave_io.read_probes(outdir)
     cols = gauge_columns(pr)
     if len(cols) < 2:
@@ -135,9 +152,7 @@ def reflection(outdir, x1, x2, window=None):
         (xa, na), (xb, nb) = (xb, nb), (xa, na)
     t = pr["t"]
     if window is None:
-        cg = dispersion(period, depth, g)["cg"]
-        t0 = float(wm.get("ramp_periods", 2.0)) * period + (2 * length - xa) / cg + period
-        window = (t0, t[-1])
+        window = (reflected_arrival(w, xa, 1.0), t[-1])
     m = (t >= window[0]) & (t <= window[1]) & np.isfinite(pr[na]) & np.isfinite(pr[nb])
     if m.sum() < 20 or window[1] - window[0] < 2 * period:
         raise SystemExit(f"waves.py: the window [{window[0]:.2f}, {window[1]:.2f}] s holds less "
@@ -164,7 +179,8 @@ def separate_array(x, z, k_linear, fit_k=True):
     k + i alpha (alpha: the waves' spatial decay rate, the incident wave decaying towards +x and
     the reflected one towards -x). Returns a dict: incident and reflected amplitudes at the
     array's middle, kr, k, decay_rate, k_linear, residual (rms misfit relative to the incident
-    amplitude)."""
+    amplitude), kr_uncertainty (residual / sqrt(gauges)), height_decay_per_wavelength
+    (1 - H(x + L)/H(x) from decay_rate)."""
     xs = np.asarray(x, dtype=float)
     k = k_linear
     if fit_k:
@@ -178,8 +194,12 @@ def separate_array(x, z, k_linear, fit_k=True):
     # at the array's middle (with a decay rate, I and R are the amplitudes at x = 0)
     decay = math.exp(-complex(k).imag * 0.5 * (xs.min() + xs.max()))
     inc_m, ref_m = abs(inc) * decay, abs(ref) / decay
-    return {"incident": inc_m, "reflected": ref_m, "kr": ref_m / inc_m, "k": complex(k).real,
-            "decay_rate": complex(k).imag, "k_linear": k_linear, "residual": rms / inc_m}
+    k_re, alpha = complex(k).real, complex(k).imag
+    return {"incident": inc_m, "reflected": ref_m, "kr": ref_m / inc_m, "k": k_re,
+            "decay_rate": alpha, "k_linear": k_linear, "residual": rms / inc_m,
+            # the least-squares error of R relative to I (scripts/test_waves.py)
+            "kr_uncertainty": rms / inc_m / math.sqrt(len(xs)),
+            "height_decay_per_wavelength": 1 - math.exp(-2 * math.pi * alpha / k_re)}
 
 
 def reflection_array(outdir, x_lo, x_hi, window=None, margin_periods=1.0, fit_k=True):
@@ -191,24 +211,17 @@ def reflection_array(outdir, x_lo, x_hi, window=None, margin_periods=1.0, fit_k=
     array, so that neither the simulation's own wavelength error (with the linear k a phase error
     dk x over the array reads as reflection) nor its height loss along the array counts as
     reflection. Default window: from when the wave reflected at the right wall has passed x_lo
-    (ramp + (2 length - x_lo)/c_g + margin_periods periods) to the end of the record. Returns
-    separate_array's dict with gauges, x_range, span_over_L and window."""
-    with open(os.path.join(outdir, "case.yaml")) as f:
-        case = yaml.safe_load(f)
-    wm = case["wavemaker"]
-    ch = case["geometry"]["channel"]
-    period, depth, length = float(wm["period"]), float(ch["depth"]), float(ch["length"])
-    g = float(case.get("gravity", 9.81))
+    (reflected_arrival with margin_periods) to the end of the record. Returns separate_array's
+    dict with gauges, x_range, span_over_L and window."""
+    w = wave_setup(outdir)
+    period = w["period"]
     pr = hywave_io.read_probes(outdir)
     cols = [(gx, n) for gx, n in gauge_columns(pr) if x_lo - 1e-9 <= gx <= x_hi + 1e-9]
     if len(cols) < 3:
         raise SystemExit(f"waves.py: fewer than three gauges in [{x_lo}, {x_hi}] m")
-    th = dispersion(period, depth, g)
     t = pr["t"]
     if window is None:
-        t0 = (float(wm.get("ramp_periods", 2.0)) * period + (2 * length - x_lo) / th["cg"]
-              + margin_periods * period)
-        window = (t0, t[-1])
+        window = (reflected_arrival(w, x_lo, margin_periods), t[-1])
     m = (t >= window[0]) & (t <= window[1])
     for _, n in cols:
         m &= np.isfinite(pr[n])
@@ -218,7 +231,7 @@ def reflection_array(outdir, x_lo, x_hi, window=None, margin_periods=1.0, fit_k=
     omega = 2 * math.pi / period
     xs = np.array([gx for gx, _ in cols])
     z = np.array([complex(*harmonic(t[m], pr[n][m], omega)) for _, n in cols])
-    res = separate_array(xs, z, th["k"], fit_k)
+    res = separate_array(xs, z, dispersion(period, w["depth"], w["g"])["k"], fit_k)
     res.update({"gauges": len(cols), "x_range": [float(xs.min()), float(xs.max())],
                 "span_over_L": float((xs.max() - xs.min()) * res["k"] / (2 * math.pi)),
                 "window": [float(window[0]), float(window[1])]})
@@ -400,13 +413,17 @@ def pressure_noise(outdir, x_range, z_range, t0, t1=None, box=0.1):
 
 
 def analyse_run(outdir, margin_periods=1.0, until_end=False):
-    with open(os.path.join(outdir, "case.yaml")) as f:
-        case = yaml.safe_load(f)
-    wm = case["wavemaker"]
-    ch = case["geometry"]["channel"]
-    return analyse(outdir, float(wm["period"]), float(ch["depth"]), float(ch["length"]),
-                   float(wm.get("ramp_periods", 2.0)), float(case.get("gravity", 9.81)),
+    w = wave_setup(outdir)
+    return analyse(outdir, w["period"], w["depth"], w["length"], w["ramp_periods"], w["g"],
                    margin_periods, until_end)
+
+
+def pair_argument(argv, flag):
+    """The two numbers "A,B" after flag in argv, or None without the flag."""
+    if flag not in argv:
+        return None
+    a, b = (float(v) for v in argv[argv.index(flag) + 1].split(","))
+    return a, b
 
 
 def main(argv):
@@ -414,11 +431,8 @@ def main(argv):
         print(__doc__)
         return 2
     if "--reflection-array" in argv:
-        x1, x2 = (float(v) for v in argv[argv.index("--reflection-array") + 1].split(","))
-        window = None
-        if "--window" in argv:
-            window = tuple(float(v) for v in argv[argv.index("--window") + 1].split(","))
-        r = reflection_array(argv[1], x1, x2, window)
+        r = reflection_array(argv[1], *pair_argument(argv, "--reflection-array"),
+                             pair_argument(argv, "--window"))
         if "--json" in argv:
             print(json.dumps(r, indent=2))
             return 0
@@ -427,16 +441,12 @@ def main(argv):
               f"{r['window'][1]:.2f}] s: incident H = {2e3 * r['incident']:.2f} mm, reflected H = "
               f"{2e3 * r['reflected']:.2f} mm, Kr = {r['kr']:.3f}; k = {r['k']:.4f} 1/m "
               f"({100 * (r['k'] / r['k_linear'] - 1):+.2f} % from linear theory), height decay "
-              f"{100 * (1 - math.exp(-2 * math.pi * r['decay_rate'] / r['k'])):+.2f} % per "
-              f"wavelength, residual "
+              f"{100 * r['height_decay_per_wavelength']:+.2f} % per wavelength, residual "
               f"{100 * r['residual']:.1f} % of the incident amplitude")
         return 0
     if "--reflection" in argv:
-        x1, x2 = (float(v) for v in argv[argv.index("--reflection") + 1].split(","))
-        window = None
-        if "--window" in argv:
-            window = tuple(float(v) for v in argv[argv.index("--window") + 1].split(","))
-        r = reflection(argv[1], x1, x2, window)
+        r = reflection(argv[1], *pair_argument(argv, "--reflection"),
+                       pair_argument(argv, "--window"))
         if "--json" in argv:
             print(json.dumps(r, indent=2))
             return 0

@@ -259,9 +259,9 @@ int expect_whole_files(const fs::path& dir) {
 /// (make sanitize) the children it starts skip LeakSanitizer's exit check: on Debian 12's GCC 12
 /// LeakSanitizer read a bogus dynamic-TLS range ("DTLS 9 at 0x49b2-0x400005ab4") in the last
 /// restarted run of RestartCrash and crashed ("Tracer caught signal 11") after the run had
-/// completed, with and without this session's solver changes. This test is about whole files and
-/// identical outputs; the restart path's leaks stay checked by RestartIdentity (in the test
-/// process) and by RestartRefusal's hywave runs.
+/// completed, also with the threaded multigrid cycle and BEM product reverted. This test is about
+/// whole files and identical outputs; the restart path's leaks stay checked by RestartIdentity
+/// (in the test process) and by RestartRefusal's hywave runs.
 pid_t launch(const std::string& args, const fs::path& log) {
   const char* asan = std::getenv("ASAN_OPTIONS");
   const std::string no_leak_check =

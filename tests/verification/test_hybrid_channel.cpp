@@ -295,7 +295,7 @@ TEST(HybridChannel, InterfaceRelaxationDoesNotDampTheWaves) {
 // with the dummies copying the row and relaxation at the ends (the defaults before).
 TEST(HybridChannel, PotentialDummiesRemoveMostOfTheWaveDecay) {
   const Sloshing row = run_sloshing(2.5, ", dummy_velocity: row, relaxation: ends");
-  const Sloshing pot = run_sloshing(2.5, "");
+  const Sloshing pot = run_sloshing(2.5, ", dummy_velocity: potential, relaxation: slow");
   ASSERT_EQ(row.lost + pot.lost, 0u);
   double amp = 0.0;
   const double omega =

@@ -34,10 +34,11 @@
 //    with the wave pressure (the row moves less than the flux says), which drains a wave's
 //    amplitude at sinh(2k(h - d)) / (2 tau sinh(2kh)) per second: acting everywhere, it doubled
 //    the height loss along the T = 1 s channel (19.8 % per wavelength against 10.0 % without).
-//    With interface.relaxation = slow (the default), outside the end zones the row's running-mean offset
-//    (time constant tau) is pulled back instead of its offset: a wave enters that mean reduced
-//    by omega tau and in quadrature, so its drain is (omega tau)^2 smaller, while a slow drift
-//    of the row's shape (neutral: nothing in the hybrid model restores it) is damped everywhere.
+//    With interface.relaxation = slow (the default), outside the end zones the row's
+//    running-mean offset (time constant tau) is pulled back instead of its offset: a wave enters
+//    that mean reduced by omega tau and in quadrature, so its drain is (omega tau)^2 smaller,
+//    while a slow drift of the row's shape (neutral: nothing in the hybrid model restores it) is
+//    damped everywhere.
 //  * steady flow through the interface is filtered out (interface.mean_flow_time, tau, default
 //    10 s): the row is a membrane, and a steady bias of the rate along it (under the wave
 //    maker the mean pressure is lower than elsewhere by ~0.5 mm of head, from the mean flow the
@@ -51,12 +52,12 @@
 //    harmonics then pass untouched, and a bias is gone within a period.
 // The row's dummy particles stand for the lower region's water just below the row, and the MPS
 // operators read their velocity (the velocity divergence of the mixed PPE source above all).
-// With interface.dummy_velocity = row every dummy of a column carries the row's
-// (u, w): a field with du/dx != 0 but dw/dz = 0, whose spurious divergence (~k w in deep water)
-// puts a pressure in phase with w into the PPE source next to the row, i.e. a net power through
-// the interface (scripts/interface_diagnostics.py measured it: the fluid just above lags the
-// row's u by ~0.2 rad). With `potential` (the default) each dummy carries the lower region's flow continued
-// to its own depth (depth_continuation.hpp: a second-order series in depth, its smooth part
+// With interface.dummy_velocity = row every dummy of a column carries the row's (u, w): a field
+// with du/dx != 0 but dw/dz = 0, whose spurious divergence (~k w in deep water) puts a pressure
+// in phase with w into the PPE source next to the row, i.e. a net power through the interface
+// (scripts/interface_diagnostics.py measured it: the fluid just above lags the row's u by ~0.2
+// rad). With `potential` (the default) each dummy carries the lower region's flow continued to
+// its own depth (depth_continuation.hpp: a second-order series in depth, its smooth part
 // only). That leaves the row no damping of a slow drift of its shape, so it wants
 // interface.relaxation = slow (above). Either way a column moves rigidly with its row
 // particle, so the wall's number density never changes.
