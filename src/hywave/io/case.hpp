@@ -50,6 +50,9 @@ struct PressureParameters {
   /// divergence plus a weighted number-density term, Tanaka & Masunaga 2010).
   std::string source = "mixed";
   double relaxation = 0.05;          ///< gamma: weight of the number-density source term [-]
+  /// Number-density source within re_n of the free surface: "both" (deficit and excess) or
+  /// "compression" (excess only; a deficit there is mostly the missing neighbours above).
+  std::string near_surface_density = "both";
   double compressibility = 1.0e-8;   ///< alpha: artificial compressibility [1/Pa]
   std::string negative = "clamp";    ///< "clamp": negative pressure set to zero; "allow"
 };

@@ -148,6 +148,8 @@ void read_pressure(MapReader& r, PressureParameters& p) {
   p.amg_min_rows = r.integer("amg_min_rows", p.amg_min_rows, 0);
   p.amg_reuse = r.integer("amg_reuse", p.amg_reuse, 1);
   p.relaxation = r.number("relaxation", p.relaxation, between(0.0, false, 1.0, true));
+  p.near_surface_density =
+      r.choice("near_surface_density", p.near_surface_density, {"both", "compression"});
   p.compressibility = r.number("compressibility", p.compressibility, at_least(0.0));
   p.negative = r.choice("negative", p.negative, kNegativePressure);
   r.finish();
@@ -877,6 +879,7 @@ std::string resolved_case_yaml(const Case& c) {
   out << YAML::Key << "amg_min_rows" << YAML::Value << c.pressure.amg_min_rows;
   out << YAML::Key << "amg_reuse" << YAML::Value << c.pressure.amg_reuse;
   emit_number(out, "relaxation", c.pressure.relaxation);
+  emit_name(out, "near_surface_density", c.pressure.near_surface_density);
   emit_number(out, "compressibility", c.pressure.compressibility);
   emit_name(out, "negative", c.pressure.negative);
   out << YAML::EndMap;

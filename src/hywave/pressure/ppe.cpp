@@ -57,10 +57,12 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   const double nd_weight = p.relaxation / (dt * dt) / ref.n0;
   const double div_weight = mixed ? -(1.0 - p.relaxation) / dt * (mps::kDim / ref.n0) : 0.0;
   const double re_n2 = ref.re_n * ref.re_n;
+  const bool compression_only = p.near_surface_density == "compression";
   const auto& vel = s.velocity;
 #pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = sys.particle_of[r];
+    bool near_surface = false;
     std::uint32_t k = a.row_start[r];
     const std::uint32_t diag = k++;
     double sum_w = 0.0;
@@ -71,8 +73,10 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     for (std::uint32_t j : nl.of(i)) {
       const Vec2 d = pos[j] - pos[i];
       const double r2 = norm2(d);
-      if (mixed && r2 < re_n2)
-        div += dot(vel[j] - vel[i], d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
+      if (r2 < re_n2) {
+        if (mixed) div += dot(vel[j] - vel[i], d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
+        near_surface = near_surface || s.surface[j];
+      }
       if (r2 >= re2) continue;
       const double w = mps::weight(std::sqrt(r2), ref.re_lap);
       if (s.kind[j] == Kind::Dummy) {
@@ -92,8 +96,9 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     }
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
-    sys.b[r] = c * density * (gravity * hydro - inertia) +
-               nd_weight * (s.number_density[i] - ref.n0) + div_weight * div;
+    double dn = s.number_density[i] - ref.n0;
+    if (compression_only && near_surface && dn < 0.0) dn = 0.0;
+    sys.b[r] = c * density * (gravity * hydro - inertia) + nd_weight * dn + div_weight * div;
     sys.x[r] = s.pressure[i];
   }
 }
