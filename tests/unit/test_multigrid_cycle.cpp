@@ -205,3 +205,71 @@ TEST(MultigridCycle, RefusesInconsistentLevels) {
   EXPECT_THROW(v.build({laplacian(7), laplacian(3)}, {interpolation(5)}), std::invalid_argument);
   EXPECT_THROW(v.build({from_dense({{1, 1}, {1, 1}})}, {}), std::invalid_argument);  // singular
 }
+
+TEST(MultigridCycle, ReplacingTheFinestByTheSameMatrixChangesNothing) {
+  const std::size_t n = (1u << 13) - 1;
+  for (int threads : {1, 2}) {
+    ThreadCount tc(threads);
+    pressure::VCycle v = geometric_cycle(n, 7);
+    const auto u = random_vector(n, 3);
+    std::vector<double> before(n), after(n);
+    v.apply(u, before);
+    std::vector<std::int32_t> same(n);
+    for (std::size_t i = 0; i < n; ++i) same[i] = std::int32_t(i);
+    ASSERT_TRUE(v.replace_finest(laplacian(n), same));
+    v.apply(u, after);
+    EXPECT_EQ(before, after) << threads << " thread(s)";  // the same cycle, bit for bit
+  }
+  pressure::VCycle one;
+  one.build({laplacian(3)}, {});
+  EXPECT_FALSE(one.replace_finest(laplacian(3), std::vector<std::int32_t>{0, 1, 2}));
+}
+
+TEST(MultigridCycle, ReplacedFinestPreconditionsTheNewSystem) {
+  // The set-up's matrix: the 1D Laplacian on n points. The current one: point k has become a
+  // Dirichlet value (its row left; the rows after it move up one), and the row that is now
+  // number j is one the set-up did not know (-1: smoothed only). The replaced cycle must still
+  // be symmetric and keep CG short on the new system.
+  const std::size_t n = (1u << 13) - 1, k = 3001, j = 5000;
+  const CsrMatrix a = build_csr(n - 1, [&](std::size_t i, auto add) {
+    const std::size_t o = i < k ? i : i + 1;  // the old point of row i
+    if (o > 0 && o - 1 != k) add(o - 1 < k ? o - 1 : o - 2, -1.0);
+    add(i, 2.0);
+    if (o + 1 < n && o + 1 != k) add(o + 1 < k ? o + 1 : o, -1.0);
+  });
+  std::vector<std::int32_t> old_of_new(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) old_of_new[i] = std::int32_t(i < k ? i : i + 1);
+  old_of_new[j] = -1;
+  for (int threads : {1, 2}) {
+    ThreadCount tc(threads);
+    pressure::VCycle v = geometric_cycle(n, 7);
+    ASSERT_TRUE(v.replace_finest(a, old_of_new));
+    ASSERT_EQ(v.rows(), n - 1);
+    const auto u = random_vector(n - 1, 4), w = random_vector(n - 1, 5);
+    std::vector<double> mu(n - 1), mw(n - 1);
+    v.apply(u, mu);
+    v.apply(w, mw);
+    EXPECT_NEAR(dot(w, mu), dot(u, mw), 1e-11 * std::abs(dot(w, mu))) << threads;
+    EXPECT_GT(dot(u, mu), 0.0);
+
+    const pressure::CsrOperator op(a);
+    auto cg = pressure::make_cg(1e-10, 5000, std::make_unique<CyclePreconditioner>(std::move(v)));
+    std::vector<double> x(n - 1, 0.0), b = random_vector(n - 1, 6), r(n - 1);
+    const auto info = cg->solve(op, b, x);
+    ASSERT_TRUE(info.converged);
+    EXPECT_LE(info.iterations, 25) << threads << " thread(s)";
+    a.multiply(x, r);
+    for (std::size_t i = 0; i + 1 < n; ++i) r[i] -= b[i];
+    EXPECT_LT(std::sqrt(dot(r, r) / dot(b, b)), 1e-9);
+  }
+  // Without the coarse-grid correction (no row mapped) it is a Gauss-Seidel preconditioner.
+  pressure::VCycle smoother_only = geometric_cycle(n, 7);
+  ASSERT_TRUE(smoother_only.replace_finest(a, std::vector<std::int32_t>(n - 1, -1)));
+  auto cg = pressure::make_cg(1e-10, 5000,
+                              std::make_unique<CyclePreconditioner>(std::move(smoother_only)));
+  std::vector<double> x(n - 1, 0.0), b = random_vector(n - 1, 6);
+  EXPECT_GT(cg->solve(pressure::CsrOperator(a), b, x).iterations, 200);
+
+  pressure::VCycle v = geometric_cycle(n, 7);
+  EXPECT_THROW(v.replace_finest(a, std::vector<std::int32_t>(n, 0)), std::invalid_argument);
+}

@@ -13,12 +13,17 @@
 // iteration counts on the dam break). The set-up stays on one thread.
 //
 // The set-up (coarsening, interpolation, Galerkin products) costs about as much as the solve. The
-// PPE matrix changes little from one step to the next, so the hierarchy of one step serves as the
-// preconditioner of the next few: rows are matched by their particle id (row_keys), the V-cycle
-// of the old matrix acts on the matched rows and Jacobi on rows new since the set-up. That map is
-// still symmetric positive definite, so CG stays valid; it is a weaker preconditioner, so a
-// fresh set-up is made after `reuse` solves, when a solve needs clearly more iterations than the
-// first one after the set-up, or when more than a few rows have joined or left the system.
+// PPE matrix changes little from one step to the next, so the coarse levels of one set-up serve
+// the next few steps: rows are matched to the set-up's by their particle id (row_keys), and the
+// finest level is replaced by the current matrix (VCycle::replace_finest), so the sweeps smooth
+// the system being solved, rows that joined included, while the old interpolation carries the
+// coarse-grid correction of the matched rows. The cycle is still symmetric positive definite, so
+// CG stays valid. On the dam break (bench_dambreak, 0.2 s, 1 thread) it took 10.7 CG iterations
+// a step against 12.1 when the old finest matrix was applied to the matched rows with Jacobi on
+// the others; that older scheme also needed a fresh set-up whenever more than 16 rows had
+// changed, which at 160k rows was every two or three steps once the column moved. A fresh
+// set-up is made after `reuse` solves, when a solve needs clearly more iterations than the first
+// one after the set-up, or when more than kMaxChangedShare of the rows have joined or left.
 //
 // A checkpoint cannot hold hypre's hierarchy itself; it holds the matrix and row keys the
 // hierarchy was set up from, and the counters that decide the next set-up. hypre's set-up is a
@@ -77,8 +82,10 @@ class HypreRuntime {
   bool owns_mpi_ = false;
 };
 
-/// Rows added or removed since the set-up beyond which the hierarchy is not reused.
-constexpr std::size_t kMaxChangedRows = 16;
+/// Rows added or removed since the set-up beyond which the hierarchy is not reused: this share
+/// of the system's rows, and at least kMinChangedRows.
+constexpr double kMaxChangedShare = 0.02;
+constexpr std::size_t kMinChangedRows = 16;
 
 class HypreAmg final : public Preconditioner {
  public:
@@ -93,7 +100,8 @@ class HypreAmg final : public Preconditioner {
     if (solves_since_setup_ == 1) baseline_applies_ = applies_;
     const bool slow = solves_since_setup_ > 1 && applies_ > 3 * baseline_applies_ / 2 + 2;
     applies_ = 0;
-    if (!cycle_.empty() && solves_since_setup_ < reuse_ && !slow && match_rows(op)) {
+    if (!cycle_.empty() && solves_since_setup_ < reuse_ && !slow && match_rows(op) &&
+        cycle_.replace_finest(*a, old_of_new_)) {
       ++solves_since_setup_;
       return;
     }
@@ -146,31 +154,17 @@ class HypreAmg final : public Preconditioner {
 
   void apply(std::span<const double> r, std::span<double> z) override {
     ++applies_;
-    if (cycle_.empty()) return;
-    if (!mapped_) {
-      cycle_.apply(r, z);
-      return;
-    }
-    // Reused hierarchy: gather the matched rows, one V-cycle, scatter; Jacobi on the others.
-    // (old_of_new_ is one-to-one where it is set: the scatter's writes never collide.)
-    const std::size_t n = old_of_new_.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (old_of_new_[i] >= 0) r_old_[old_of_new_[i]] = r[i];
-    cycle_.apply(r_old_, z_old_);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      z[i] = old_of_new_[i] >= 0 ? z_old_[old_of_new_[i]] : inv_diag_[i] * r[i];
+    if (!cycle_.empty()) cycle_.apply(r, z);
   }
 
  private:
-  /// Maps the rows of `op` to those of the hierarchy by key; false when too few match.
+  /// Maps the rows of `op` to those of the hierarchy's set-up by key (old_of_new_); false when
+  /// too many rows have joined or left since the set-up.
   bool match_rows(const LinearOperator& op) {
     const auto keys = op.row_keys();
     if (keys.empty() || old_row_of_key_.empty()) return false;
     const std::size_t n = keys.size();
     old_of_new_.resize(n);
-    jacobi_inverse(op, inv_diag_);
     std::size_t matched = 0;
 #pragma omp parallel for schedule(static) reduction(+ : matched)
     for (std::size_t i = 0; i < n; ++i) {
@@ -180,23 +174,16 @@ class HypreAmg final : public Preconditioner {
       old_of_new_[i] = o;
       matched += o >= 0;
     }
-    mapped_ = true;
-    const std::size_t old_rows = cycle_.rows();
-    r_old_.assign(old_rows, 0.0);  // rows of the hierarchy without a match stay 0 in every apply
-    z_old_.resize(old_rows);
-    // Every row that joined or left since the set-up is a rank-one change the old hierarchy does
-    // not know (a particle that became free surface turns an unknown into a Dirichlet value), and
-    // CG pays up to an iteration for each: at 640k rows, 400 changed rows took a solve from 12 to
-    // 117 iterations. A few are cheap; beyond kMaxChangedRows a fresh set-up is.
-    const std::size_t changed = (n - matched) + (old_rows - matched);
-    return changed <= kMaxChangedRows;
+    // A row that joined since the set-up (a particle that left the free surface) is smoothed but
+    // has no coarse-grid correction; a row that left is one the old coarse spaces still span.
+    const std::size_t changed = (n - matched) + (setup_a_.rows - matched);
+    return changed <= kMinChangedRows || double(changed) <= kMaxChangedShare * double(n);
   }
 
   void full_setup(const CsrMatrix& a, std::span<const std::int64_t> keys) {
     cycle_.clear();
     setup_a_ = a;  // kept for a checkpoint (see the file's comment)
     setup_keys_.assign(keys.begin(), keys.end());
-    mapped_ = false;
     old_row_of_key_.clear();
     if (!keys.empty()) {
       std::int64_t kmax = -1;
@@ -311,9 +298,7 @@ class HypreAmg final : public Preconditioner {
   int reuse_;  ///< solves one hierarchy serves at most
   int solves_since_setup_ = 0;
   long applies_ = 0, baseline_applies_ = 0;  ///< V-cycles of the current / first solve
-  bool mapped_ = false;                      ///< rows differ from the hierarchy's: gather/scatter
   std::vector<std::int32_t> old_row_of_key_, old_of_new_;
-  std::vector<double> inv_diag_, r_old_, z_old_;
   VCycle cycle_;                          ///< the hierarchy of the last set-up
   CsrMatrix setup_a_;                     ///< the matrix of the last set-up
   std::vector<std::int64_t> setup_keys_;  ///< and its row keys

@@ -106,30 +106,41 @@ void multiply(const M& a, const std::vector<double>& x, double* y) {
   }
 }
 
-/// Reorders each row of a square matrix into its strictly lower entries, then its strictly upper
-/// ones (each in their stored order), and takes the diagonal out: mid[i] is where row i's upper
-/// part starts, inv_d[i] = 1 / a_ii (0 where there is no non-zero diagonal).
-void split_rows(CsrMatrix& a, std::vector<std::uint32_t>& mid, std::vector<double>& inv_d) {
+/// The sweeps' copy of a square matrix: each row's strictly lower entries, then its strictly
+/// upper ones (each in their stored order), rounded to single precision (see to_single), without
+/// the diagonal: mid[i] is where row i's upper part starts, inv_d[i] = 1 / a_ii as the sweeps see
+/// it (0 where there is no non-zero diagonal). Threaded: a reused hierarchy's finest level is
+/// made by it every time step.
+void split_to_single(const CsrMatrix& a, CsrMatrixF& f, std::vector<std::uint32_t>& mid,
+                     std::vector<double>& inv_d) {
   const std::size_t n = a.rows;
-  mid.assign(n, 0);
-  inv_d.assign(n, 0.0);
-  CsrMatrix s;
-  s.rows = n;
-  s.row_start.assign(n + 1, 0);
-  s.col.reserve(a.col.size());
-  s.val.reserve(a.val.size());
+  f.rows = n;
+  f.row_start.resize(n + 1);
+  mid.resize(n);
+  inv_d.resize(n);
+  f.row_start[0] = 0;
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-      if (a.col[k] < i) s.col.push_back(a.col[k]), s.val.push_back(a.val[k]);
-    mid[i] = static_cast<std::uint32_t>(s.col.size());
-    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
-      if (a.col[k] > i) s.col.push_back(a.col[k]), s.val.push_back(a.val[k]);
-      // the diagonal as the single-precision sweeps see the matrix (see to_single)
-      if (a.col[k] == i && float(a.val[k]) != 0.0f) inv_d[i] = 1.0 / double(float(a.val[k]));
-    }
-    s.row_start[i + 1] = static_cast<std::uint32_t>(s.col.size());
+    std::uint32_t off = 0;
+    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) off += a.col[k] != i;
+    f.row_start[i + 1] = off;
   }
-  a = std::move(s);
+  for (std::size_t i = 0; i < n; ++i) f.row_start[i + 1] += f.row_start[i];
+  f.col.resize(f.row_start[n]);
+  f.val.resize(f.row_start[n]);
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t d = f.row_start[i];
+    double inv = 0.0;
+    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+      if (a.col[k] < i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+    mid[i] = d;
+    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
+      if (a.col[k] > i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+      if (a.col[k] == i && float(a.val[k]) != 0.0f) inv = 1.0 / double(float(a.val[k]));
+    }
+    inv_d[i] = inv;
+  }
 }
 
 /// The matrix with its entries rounded to single precision, for the cycle's sweeps and
@@ -202,13 +213,79 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
     const std::size_t n = a[l].rows;
     v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
     if (l + 1 < levels_.size()) {
-      split_rows(a[l], v.mid, v.inv_d);
+      split_to_single(a[l], v.a, v.mid, v.inv_d);
       CsrMatrix r = transpose(p[l], a[l + 1].rows);
-      v.a = to_single(std::move(a[l]));
       v.p = to_single(std::move(p[l]));
       v.r = to_single(std::move(r));
     }
   }
+  p0_built_ = levels_.size() > 1 ? levels_[0].p : CsrMatrixF{};
+  r0_built_ = levels_.size() > 1 ? levels_[0].r : CsrMatrixF{};
+}
+
+bool VCycle::replace_finest(const CsrMatrix& a, std::span<const std::int32_t> old_of_new) {
+  if (levels_.size() < 2) return false;
+  if (old_of_new.size() != a.rows)
+    throw std::invalid_argument("multigrid: the row map does not have the new matrix's rows");
+  const std::size_t n = a.rows, coarse = levels_[1].b.size();
+  const CsrMatrixF& p0 = p0_built_;
+  for (std::int32_t o : old_of_new)
+    if (o >= std::int32_t(p0.rows))
+      throw std::invalid_argument("multigrid: the row map points past the set-up's rows");
+  Level& v = levels_[0];
+  split_to_single(a, v.a, v.mid, v.inv_d);
+  // P_0's rows follow their fine rows; a row the set-up did not have gets none.
+  CsrMatrixF& p = v.p;
+  p.rows = n;
+  p.row_start.resize(n + 1);
+  p.row_start[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t o = old_of_new[i];
+    p.row_start[i + 1] = p.row_start[i] + (o >= 0 ? p0.row_start[o + 1] - p0.row_start[o] : 0);
+  }
+  p.col.resize(p.row_start[n]);
+  p.val.resize(p.row_start[n]);
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t o = old_of_new[i];
+    if (o < 0) continue;
+    std::copy(p0.col.begin() + p0.row_start[o], p0.col.begin() + p0.row_start[o + 1],
+              p.col.begin() + p.row_start[i]);
+    std::copy(p0.val.begin() + p0.row_start[o], p0.val.begin() + p0.row_start[o + 1],
+              p.val.begin() + p.row_start[i]);
+  }
+  // R_0 = P_0^T: the set-up's restriction with its columns renumbered to the new rows (the
+  // same entries as transposing the P_0 above, each row's in the set-up's order).
+  std::vector<std::int32_t>& new_of_old = new_of_old_;
+  new_of_old.assign(p0.rows, -1);
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (old_of_new[i] >= 0) new_of_old[std::size_t(old_of_new[i])] = std::int32_t(i);
+  const CsrMatrixF& r0 = r0_built_;
+  CsrMatrixF& r = v.r;
+  r.rows = coarse;
+  r.row_start.resize(coarse + 1);
+  r.row_start[0] = 0;
+#pragma omp parallel for num_threads(threads_for(coarse)) schedule(static)
+  for (std::size_t c = 0; c < coarse; ++c) {
+    std::uint32_t kept = 0;
+    for (std::uint32_t k = r0.row_start[c]; k < r0.row_start[c + 1]; ++k)
+      kept += new_of_old[r0.col[k]] >= 0;
+    r.row_start[c + 1] = kept;
+  }
+  for (std::size_t c = 0; c < coarse; ++c) r.row_start[c + 1] += r.row_start[c];
+  r.col.resize(r.row_start[coarse]);
+  r.val.resize(r.row_start[coarse]);
+#pragma omp parallel for num_threads(threads_for(coarse)) schedule(static)
+  for (std::size_t c = 0; c < coarse; ++c) {
+    std::uint32_t d = r.row_start[c];
+    for (std::uint32_t k = r0.row_start[c]; k < r0.row_start[c + 1]; ++k) {
+      const std::int32_t j = new_of_old[r0.col[k]];
+      if (j >= 0) r.col[d] = std::uint32_t(j), r.val[d++] = r0.val[k];
+    }
+  }
+  v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
+  return true;
 }
 
 void VCycle::apply(std::span<const double> b, std::span<double> x) {

@@ -49,6 +49,14 @@ class VCycle {
   /// rows of A_l and the columns of A_{l+1}. Throws std::invalid_argument when the sizes do not
   /// fit or the coarsest matrix is singular.
   void build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p);
+  /// Makes `a` the finest level's matrix, keeping the coarse levels of the last build(): the
+  /// cycle then smooths the current system itself and corrects it with the old coarse spaces.
+  /// Row i of `a` is row old_of_new[i] of the matrix build() was given (its interpolation row
+  /// is taken over), or a row that matrix did not have (-1: it is smoothed, not corrected); the
+  /// map must be one-to-one where it is set. Each call starts from build()'s interpolation, so
+  /// the result does not depend on earlier calls. Returns false, changing nothing, when the
+  /// hierarchy has a single level (its dense factorization is of the old matrix).
+  bool replace_finest(const CsrMatrix& a, std::span<const std::int32_t> old_of_new);
   /// x = M^-1 b, with b and x of size rows().
   void apply(std::span<const double> b, std::span<double> x);
   std::size_t rows() const { return levels_.empty() ? 0 : levels_[0].b.size(); }
@@ -68,6 +76,8 @@ class VCycle {
   };
   void cycle(std::size_t l);
   std::vector<Level> levels_;
+  CsrMatrixF p0_built_, r0_built_;  ///< P_0 and R_0 as build() made them, for replace_finest
+  std::vector<std::int32_t> new_of_old_;  ///< replace_finest's inverse row map
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_;  ///< the coarsest level's factorization
 };
 
