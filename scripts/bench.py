@@ -348,6 +348,7 @@ class Bench:
                         row["ppe_it_warm"] = sa["ppe_iterations_mean"]
                         row["start_s"] = a["wall"]
                         row["rss"] = b["rss"]
+                        row["lost"] = sb.get("lost_particles", 0)
                     else:
                         self.failures.append((f"sweep {n} ({t} threads)",
                                               f"the two runs took {sa['n_steps']} and {sb['n_steps']} steps"))
@@ -503,26 +504,29 @@ def sweep_section(rows, cfg, threads, dt_max):
            f"{1e3 * 0.5 * 9.81 * ((warm + steps) * dt_max) ** 2:.2g} mm), so the list is rarely if "
            f"ever rebuilt in the window: the neighbors column is then the difference of the two runs' "
            f"initial builds, i.e. timing noise (it can come out negative). The cost of one rebuild is "
-           f"BM_NeighborRebuild in section 1.", ""]
+           f"BM_NeighborRebuild in section 1. lost = fluid particles the longer run removed "
+           f"because they left the tank (summary.json lost_particles): where it is not 0 the "
+           f"window holds that event, and its figures are not those of a calm collapse.", ""]
     for t in threads:
         out += [f"### {t} thread{'s' if t > 1 else ''}", "",
                 "| fluid | particles | l0 [m] | steps | neighbors | explicit | ppe_assembly | "
-                "ppe_solve | correction | step | loop | PPE it / step | start-up run | peak memory |",
-                "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+                "ppe_solve | correction | step | loop | PPE it / step | start-up run | peak memory | "
+                "lost |",
+                "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for r in rows:
             if r["threads"] != t:
                 continue
             if not r["ok"]:
                 why = r["a"]["message"] if r["a"]["status"] != "completed" else r["b"]["message"]
                 out.append(f"| ~{r['n']} | | {r['spacing']:g} | **failed**: {why or 'step counts'} "
-                           "| | | | | | | | | | |")
+                           "| | | | | | | | | | | |")
                 continue
             u = r["us"]
             out.append(f"| {r['fluid']} | {r['particles']} | {r['spacing']:g} | {r['steps']} | "
                        f"{u['neighbors']:.3g} | {u['explicit']:.3g} | {u['ppe_assembly']:.3g} | "
                        f"{u['ppe_solve']:.3g} | {u['correction']:.3g} | **{u['step']:.3g}** | "
                        f"{u['loop']:.3g} | {r['ppe_it']:.0f} | {fmt_s(r['start_s'])} | "
-                       f"{r['rss'] / 2**20:.0f} MiB |")
+                       f"{r['rss'] / 2**20:.0f} MiB | {r['lost']} |")
         out.append("")
     return out
 
@@ -700,7 +704,11 @@ def write_report(bench, info, results, path):
         if ratio is None:
             lines.append(f"| {what} | a run failed | {na if quick else 'FAIL (run failed)'} |")
         else:
-            lines.append(f"| {what} | {ratio:.2f} | {na if quick else pf(ratio < TARGET_SWEEP_RATIO)} |")
+            lost = sum(r.get("lost", 0) for r in results.get("sweep", [])
+                       if r["threads"] == t and r["ok"] and r["n"] in (lo, hi))
+            note = f" ({lost} particles lost in the window, see section 3)" if lost else ""
+            lines.append(f"| {what} | {ratio:.2f}{note} | "
+                         f"{na if quick else pf(ratio < TARGET_SWEEP_RATIO)} |")
     ch = results.get("channel")
     h_what = f"hybrid channel, l0 = 0.005 m, 20 s, 2 threads: under {TARGET_CHANNEL_HYBRID_S / 60:g} min"
     r_what = f"pure MPS / hybrid wall time at least {TARGET_CHANNEL_RATIO:g}"
