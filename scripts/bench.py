@@ -57,6 +57,8 @@ COLUMN_WIDTH = 1.0   # L of the benchmark column [m]
 COLUMN_AREA = 2.0    # its area, 1 m x 2 m [m^2]; spacing = sqrt(area / fluid count)
 
 # Targets of issue 5 (fixed by the issue, not by the results).
+SWEEP_SMALL_MAX = 40000        # sweep sizes up to this many fluid particles are repeated
+SWEEP_REPEATS_SMALL = 3
 TARGET_WALL_1_THREAD_S = 24.0    # bench_dambreak, 0.2 s, 1 core
 TARGET_SPEEDUP_2_THREADS = 1.7   # the same on 2 threads, at least this much faster
 TARGET_SWEEP_RATIO = 1.5         # time per particle-step, 640k over 10k fluid particles
@@ -320,40 +322,53 @@ class Bench:
         rows = []
         for n in self.cfg["sweep_sizes"]:
             spacing = float(f"{np.sqrt(COLUMN_AREA / n):.6g}")
+            # The small sets' window is a fraction of a second, within the host's timing jitter:
+            # they run several times and the run with the median step time is reported.
+            repeats = SWEEP_REPEATS_SMALL if n <= SWEEP_SMALL_MAX else 1
             for t in self.threads:
-                # A fixed step time.dt = dt_max, so that every size runs exactly W and W + S
-                # steps (the adaptive step of the finer sets differs, and a different number
-                # of steps from rest is a different regime of the collapse).
-                fixed = [f"spacing={spacing!r}", f"time.dt={dt_max!r}"]
-                a = self.run_case(f"sweep_{n}_{t}t_a", BENCH_CASE, t, warm * dt_max, fixed)
-                b = self.run_case(f"sweep_{n}_{t}t_b", BENCH_CASE, t, (warm + steps) * dt_max,
-                                  fixed)
-                row = {"n": n, "spacing": spacing, "threads": t, "a": a, "b": b, "ok": False}
-                if a["status"] == "completed" and b["status"] == "completed":
-                    sa, sb = a["summary"], b["summary"]
-                    ds = sb["n_steps"] - sa["n_steps"]
-                    np_ = sb["n_particles"]["total"]
-                    if ds > 0:
-                        row["ok"] = True
-                        row["steps"] = ds
-                        row["particles"] = np_
-                        row["fluid"] = sb["n_particles"]["fluid"]
-                        row["us"] = {p: 1e6 * (sb["phases_s"][p] - sa["phases_s"][p]) / (ds * np_)
-                                     for p in STEP_PHASES + ["output"]}
-                        row["us"]["step"] = sum(row["us"][p] for p in STEP_PHASES)
-                        row["us"]["loop"] = 1e6 * (sb["wall_time_s"] - sa["wall_time_s"]) / (ds * np_)
-                        it_a = sa["ppe_iterations_mean"] * sa["n_steps"]
-                        it_b = sb["ppe_iterations_mean"] * sb["n_steps"]
-                        row["ppe_it"] = (it_b - it_a) / ds
-                        row["ppe_it_warm"] = sa["ppe_iterations_mean"]
-                        row["start_s"] = a["wall"]
-                        row["rss"] = b["rss"]
-                        row["lost"] = sb.get("lost_particles", 0)
-                    else:
-                        self.failures.append((f"sweep {n} ({t} threads)",
-                                              f"the two runs took {sa['n_steps']} and {sb['n_steps']} steps"))
+                tries = [self.sweep_pair(n, spacing, t, warm, steps, dt_max,
+                                         "" if k == 0 else f"_r{k}") for k in range(repeats)]
+                ok = sorted((r for r in tries if r["ok"]), key=lambda r: r["us"]["step"])
+                row = ok[len(ok) // 2] if len(ok) == len(tries) else next(r for r in tries
+                                                                          if not r["ok"])
+                row["repeats"] = repeats
                 rows.append(row)
         return rows
+
+    def sweep_pair(self, n, spacing, t, warm, steps, dt_max, tag):
+        """One W-step and one (W + S)-step run of a sweep size; the per-step figures."""
+        # A fixed step time.dt = dt_max, so that every size runs exactly W and W + S steps (the
+        # adaptive step of the finer sets differs, and a different number of steps from rest is
+        # a different regime of the collapse).
+        fixed = [f"spacing={spacing!r}", f"time.dt={dt_max!r}"]
+        a = self.run_case(f"sweep_{n}_{t}t_a{tag}", BENCH_CASE, t, warm * dt_max, fixed)
+        b = self.run_case(f"sweep_{n}_{t}t_b{tag}", BENCH_CASE, t, (warm + steps) * dt_max, fixed)
+        row = {"n": n, "spacing": spacing, "threads": t, "a": a, "b": b, "ok": False}
+        if a["status"] != "completed" or b["status"] != "completed":
+            return row
+        sa, sb = a["summary"], b["summary"]
+        ds = sb["n_steps"] - sa["n_steps"]
+        np_ = sb["n_particles"]["total"]
+        if ds <= 0:
+            self.failures.append((f"sweep {n} ({t} threads)",
+                                  f"the two runs took {sa['n_steps']} and {sb['n_steps']} steps"))
+            return row
+        row["ok"] = True
+        row["steps"] = ds
+        row["particles"] = np_
+        row["fluid"] = sb["n_particles"]["fluid"]
+        row["us"] = {p: 1e6 * (sb["phases_s"][p] - sa["phases_s"][p]) / (ds * np_)
+                     for p in STEP_PHASES + ["output"]}
+        row["us"]["step"] = sum(row["us"][p] for p in STEP_PHASES)
+        row["us"]["loop"] = 1e6 * (sb["wall_time_s"] - sa["wall_time_s"]) / (ds * np_)
+        it_a = sa["ppe_iterations_mean"] * sa["n_steps"]
+        it_b = sb["ppe_iterations_mean"] * sb["n_steps"]
+        row["ppe_it"] = (it_b - it_a) / ds
+        row["ppe_it_warm"] = sa["ppe_iterations_mean"]
+        row["start_s"] = a["wall"]
+        row["rss"] = b["rss"]
+        row["lost"] = sb.get("lost_particles", 0)
+        return row
 
     # -- 4. hybrid channel -----------------------------------------------------------------
 
@@ -504,7 +519,9 @@ def sweep_section(rows, cfg, threads, dt_max):
            f"{1e3 * 0.5 * 9.81 * ((warm + steps) * dt_max) ** 2:.2g} mm), so the list is rarely if "
            f"ever rebuilt in the window: the neighbors column is then the difference of the two runs' "
            f"initial builds, i.e. timing noise (it can come out negative). The cost of one rebuild is "
-           f"BM_NeighborRebuild in section 1. lost = fluid particles the longer run removed "
+           f"BM_NeighborRebuild in section 1. Sizes up to {SWEEP_SMALL_MAX // 1000}k run "
+           f"{SWEEP_REPEATS_SMALL} times (their window is a fraction of a second, within this "
+           f"host's timing jitter) and the run with the median step time is shown. lost = fluid particles the longer run removed "
            f"because they left the tank (summary.json lost_particles): where it is not 0 the "
            f"window holds that event, and its figures are not those of a calm collapse.", ""]
     for t in threads:
