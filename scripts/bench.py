@@ -55,6 +55,7 @@ CHANNEL_CASE = "examples/channel_T1.0_h0.5.yaml"
 FRONT_DATA = "examples/data/dambreak_front.csv"
 COLUMN_WIDTH = 1.0   # L of the benchmark column [m]
 COLUMN_AREA = 2.0    # its area, 1 m x 2 m [m^2]; spacing = sqrt(area / fluid count)
+COLUMN_HEIGHT = 2.0  # [m]
 
 # Targets of issue 5 (fixed by the issue, not by the results).
 SWEEP_SMALL_MAX = 40000        # sweep sizes up to this many fluid particles are repeated
@@ -317,7 +318,7 @@ class Bench:
     # -- 3. size sweep ---------------------------------------------------------------------
 
     def sweep(self):
-        dt_max = float(self.bench_case["time"]["dt_max"])
+        dt = sweep_step(self.bench_case, self.cfg["sweep_sizes"])
         warm, steps = self.cfg["sweep_warm"], self.cfg["sweep_steps"]
         rows = []
         for n in self.cfg["sweep_sizes"]:
@@ -326,7 +327,7 @@ class Bench:
             # they run several times and the run with the median step time is reported.
             repeats = SWEEP_REPEATS_SMALL if n <= SWEEP_SMALL_MAX else 1
             for t in self.threads:
-                tries = [self.sweep_pair(n, spacing, t, warm, steps, dt_max,
+                tries = [self.sweep_pair(n, spacing, t, warm, steps, dt,
                                          "" if k == 0 else f"_r{k}") for k in range(repeats)]
                 ok = sorted((r for r in tries if r["ok"]), key=lambda r: r["us"]["step"])
                 row = ok[len(ok) // 2] if len(ok) == len(tries) else next(r for r in tries
@@ -335,14 +336,14 @@ class Bench:
                 rows.append(row)
         return rows
 
-    def sweep_pair(self, n, spacing, t, warm, steps, dt_max, tag):
+    def sweep_pair(self, n, spacing, t, warm, steps, dt, tag):
         """One W-step and one (W + S)-step run of a sweep size; the per-step figures."""
-        # A fixed step time.dt = dt_max, so that every size runs exactly W and W + S steps (the
-        # adaptive step of the finer sets differs, and a different number of steps from rest is
-        # a different regime of the collapse).
-        fixed = [f"spacing={spacing!r}", f"time.dt={dt_max!r}"]
-        a = self.run_case(f"sweep_{n}_{t}t_a{tag}", BENCH_CASE, t, warm * dt_max, fixed)
-        b = self.run_case(f"sweep_{n}_{t}t_b{tag}", BENCH_CASE, t, (warm + steps) * dt_max, fixed)
+        # One fixed step dt for all sizes (sweep_step), so that every size runs exactly W and
+        # W + S steps (the adaptive step of the finer sets differs, and a different number of
+        # steps from rest is a different regime of the collapse).
+        fixed = [f"spacing={spacing!r}", f"time.dt={dt!r}"]
+        a = self.run_case(f"sweep_{n}_{t}t_a{tag}", BENCH_CASE, t, warm * dt, fixed)
+        b = self.run_case(f"sweep_{n}_{t}t_b{tag}", BENCH_CASE, t, (warm + steps) * dt, fixed)
         row = {"n": n, "spacing": spacing, "threads": t, "a": a, "b": b, "ok": False}
         if a["status"] != "completed" or b["status"] != "completed":
             return row
@@ -505,12 +506,23 @@ def dambreak_section(runs, end, quick):
     return out
 
 
+def sweep_step(bench_case, sizes):
+    """The sweep's fixed step: time.dt_max, or less where the finest set's pressure limit
+    (time.pressure_cfl, docs/case-format.md) at the column's hydrostatic bottom pressure asks for
+    less, so that no size runs past its own stability limit."""
+    t = bench_case["time"]
+    finest = np.sqrt(COLUMN_AREA / max(sizes))
+    limit = float(t.get("pressure_cfl", 0.5)) * finest / np.sqrt(9.81 * COLUMN_HEIGHT)
+    return float(f"{min(float(t['dt_max']), limit):.3g}")
+
+
 def sweep_section(rows, cfg, threads, dt_max):
     warm, steps = cfg["sweep_warm"], cfg["sweep_steps"]
     out = ["## 3. Size sweep", "",
            f"`examples/bench_dambreak.yaml` with `--set spacing=sqrt(2 m^2 / N)`. Each size runs for "
-           f"{warm} and for {warm + steps} steps of a fixed step (`--set time.dt` = time.dt_max, "
-           f"`--end-time` = steps x dt); the figures are the difference of the two runs per measured step and "
+           f"{warm} and for {warm + steps} steps of a fixed step `--set time.dt` = {1e3 * dt_max:g} ms "
+           f"(time.dt_max, or the pressure limit time.pressure_cfl l0 / sqrt(g H) of the finest set, "
+           f"H = 2 m, where that is less), `--end-time` = steps x dt; the figures are the difference of the two runs per measured step and "
            f"particle, so set-up, the first frame and the first {warm} steps (cold start of the "
            f"pressure solve) are left out. Columns: us per particle-step of each phase; step = their "
            f"sum; loop = the whole time loop (output included). This early in the collapse the "
@@ -753,7 +765,7 @@ def write_report(bench, info, results, path):
     lines += micro_section(results["micro"]) if "micro" in results else []
     lines += dambreak_section(db, cfg["dambreak_end"], quick) if db else []
     lines += sweep_section(results["sweep"], cfg, bench.threads,
-                           float(bench.bench_case["time"]["dt_max"])) if "sweep" in results else []
+                           sweep_step(bench.bench_case, cfg["sweep_sizes"])) if "sweep" in results else []
     lines += channel_section(ch, cfg, quick)
     lines += profile_section(results.get("profile"), results.get("micro", {}), quick)
 

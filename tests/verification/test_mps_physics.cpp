@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "hywave/errors.hpp"
 #include "hywave/io/case_loader.hpp"
@@ -185,4 +186,42 @@ TEST(Instability, EscapingParticlesFailTheRunWithWhereAndWhen) {
     EXPECT_NE(m.find("outside the domain"), std::string::npos) << m;
     EXPECT_NE(m.find("t = "), std::string::npos) << m;
   }
+}
+
+TEST(TimeStep, PressureLimitsTheAdaptiveStepOfADeepColumn) {
+  // 1.5 m of still water at l0 = 0.03 m with a generous dt_max (and cfl 1): once the pressure has built up
+  // (rho g h = 14.7 kPa at the bottom), dt = pressure_cfl l0 / sqrt(p_max / rho), a few ms at
+  // pressure_cfl = 0.5, under dt_max = 10 ms; with the limit off (0) the step after the first is
+  // dt_max's 10 ms.
+  const std::string text =
+      "spacing: 0.03\n"
+      "time: {end: 1.0, dt_max: 1.0e-2, cfl: 1.0, pressure_cfl: PCFL}\n"
+      "geometry:\n"
+      "  fluid: [{rectangle: {x: [0.0, 0.3], z: [-1.5, 0.0]}}]\n"
+      "  walls: [{points: [[0.0, 0.2], [0.0, -1.5], [0.3, -1.5], [0.3, 0.2]]}]\n";
+  auto run = [&](double pcfl, int steps) {
+    std::string t = text;
+    t.replace(t.find("PCFL"), 4, std::to_string(pcfl));
+    auto sim = std::make_unique<MpsSimulation>(load_case_from_string(t, "deep_column.yaml"));
+    for (int k = 0; k < steps; ++k) sim->advance(sim->next_dt());
+    return sim;
+  };
+  auto p_max = [](const MpsSimulation& sim) {
+    double p = 0.0;
+    for (double v : sim.particles().pressure) p = std::max(p, v);
+    return p;
+  };
+  const double rho = 1000.0, l0 = 0.03, rho_g_h = rho * 9.81 * 1.5;
+
+  const auto limited = run(0.5, 30);
+  const double p = p_max(*limited);
+  ASSERT_GT(p, 0.3 * rho_g_h);
+  const double limit = 0.5 * l0 / std::sqrt(p / rho);
+  ASSERT_LT(limit, 0.5e-2);  // binding: dt_max asks for more
+  EXPECT_LE(limited->next_dt(), limit * (1.0 + 1e-12));
+  EXPECT_GT(limited->next_dt(), 0.5 * limit);
+
+  const auto free = run(0.0, 1);
+  EXPECT_GT(p_max(*free), 0.3 * rho_g_h);  // the pressure is there, and the step ignores it
+  EXPECT_NEAR(free->next_dt(), 1.0e-2, 1e-15);
 }

@@ -62,6 +62,9 @@ struct TimeParameters {
   double dt = 0.0;               ///< fixed time step [s]; 0 selects the adaptive (CFL) step
   double dt_max = 1.0e-3;        ///< upper bound of the adaptive step [s]
   double cfl = 0.2;              ///< Courant number: dt <= cfl * l0 / u_max [-]
+  /// dt <= pressure_cfl * l0 / sqrt(p_max / rho): the pair forces of the pressure gradient
+  /// stiffen with the pressure (0: no such limit) [-]
+  double pressure_cfl = 0.5;
   double output_interval = 0.05; ///< time between particle (VTU) frames [s]
   double probe_interval = 0.01;  ///< time between probe samples [s]
   /// Gravity grows from 0 to its value over this time, g (1 - cos(pi t / T)) / 2 (0: from the

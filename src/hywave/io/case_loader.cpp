@@ -163,6 +163,7 @@ void read_time(MapReader& r, TimeParameters& t) {
   t.settle = r.number("settle", t.settle, at_least(0.0));
   t.settle_damping = r.number("settle_damping", t.settle_damping, at_least(0.0));
   t.cfl = r.number("cfl", t.cfl, between(0.0, false, 1.0, true));
+  t.pressure_cfl = r.number("pressure_cfl", t.pressure_cfl, between(0.0, true, 1.0, true));
   t.output_interval = r.number("output_interval", t.output_interval, greater_than(0.0));
   t.probe_interval = r.number("probe_interval", t.probe_interval, greater_than(0.0));
   t.checkpoint_interval = r.number("checkpoint_interval", t.checkpoint_interval, at_least(0.0));
@@ -889,6 +890,7 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "dt", c.time.dt);
   emit_number(out, "dt_max", c.time.dt_max);
   emit_number(out, "cfl", c.time.cfl);
+  emit_number(out, "pressure_cfl", c.time.pressure_cfl);
   emit_number(out, "output_interval", c.time.output_interval);
   emit_number(out, "probe_interval", c.time.probe_interval);
   emit_number(out, "gravity_ramp", c.time.gravity_ramp);
