@@ -55,7 +55,6 @@ CHANNEL_CASE = "examples/channel_T1.0_h0.5.yaml"
 FRONT_DATA = "examples/data/dambreak_front.csv"
 COLUMN_WIDTH = 1.0   # L of the benchmark column [m]
 COLUMN_AREA = 2.0    # its area, 1 m x 2 m [m^2]; spacing = sqrt(area / fluid count)
-COLUMN_HEIGHT = 2.0  # [m]
 
 # Targets of issue 5 (fixed by the issue, not by the results).
 SWEEP_SMALL_MAX = 40000        # sweep sizes up to this many fluid particles are repeated
@@ -174,8 +173,14 @@ class Bench:
         self.threads = args.threads
         self.failures = []   # (what, message)
         self.commands = []   # (env, argv) of every program run, in order
-        with open(os.path.join(ROOT, BENCH_CASE)) as f:
-            self.bench_case = yaml.safe_load(f)
+        # The benchmark case as hywave resolves it (every default filled in; `hywave check`
+        # prints it as YAML, its summary lines as comments).
+        check = subprocess.run([self.hywave, "check", BENCH_CASE], cwd=ROOT, text=True,
+                               capture_output=True)
+        if check.returncode != 0:
+            sys.exit(f"bench.py: {self.hywave} check {BENCH_CASE} failed:\n{check.stderr}")
+        self.bench_case = yaml.safe_load(check.stdout)
+        self.sweep_dt = sweep_step(self.bench_case, self.cfg["sweep_sizes"])
 
     # -- running ---------------------------------------------------------------------------
 
@@ -318,7 +323,7 @@ class Bench:
     # -- 3. size sweep ---------------------------------------------------------------------
 
     def sweep(self):
-        dt = sweep_step(self.bench_case, self.cfg["sweep_sizes"])
+        dt = self.sweep_dt
         warm, steps = self.cfg["sweep_warm"], self.cfg["sweep_steps"]
         rows = []
         for n in self.cfg["sweep_sizes"]:
@@ -506,13 +511,14 @@ def dambreak_section(runs, end, quick):
     return out
 
 
-def sweep_step(bench_case, sizes):
+def sweep_step(case, sizes):
     """The sweep's fixed step: time.dt_max, or less where the finest set's pressure limit
     (time.pressure_cfl, docs/case-format.md) at the column's hydrostatic bottom pressure asks for
-    less, so that no size runs past its own stability limit."""
-    t = bench_case["time"]
+    less, so that no size runs past its own stability limit. `case`: the resolved bench case."""
+    t = case["time"]
+    z_lo, z_hi = case["geometry"]["fluid"][0]["rectangle"]["z"]
     finest = np.sqrt(COLUMN_AREA / max(sizes))
-    limit = float(t.get("pressure_cfl", 0.5)) * finest / np.sqrt(9.81 * COLUMN_HEIGHT)
+    limit = float(t["pressure_cfl"]) * finest / np.sqrt(float(case["gravity"]) * (z_hi - z_lo))
     return float(f"{min(float(t['dt_max']), limit):.3g}")
 
 
@@ -765,7 +771,7 @@ def write_report(bench, info, results, path):
     lines += micro_section(results["micro"]) if "micro" in results else []
     lines += dambreak_section(db, cfg["dambreak_end"], quick) if db else []
     lines += sweep_section(results["sweep"], cfg, bench.threads,
-                           sweep_step(bench.bench_case, cfg["sweep_sizes"])) if "sweep" in results else []
+                           bench.sweep_dt) if "sweep" in results else []
     lines += channel_section(ch, cfg, quick)
     lines += profile_section(results.get("profile"), results.get("micro", {}), quick)
 

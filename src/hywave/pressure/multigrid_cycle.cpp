@@ -106,6 +106,22 @@ void multiply(const M& a, const std::vector<double>& x, double* y) {
   }
 }
 
+/// Fills f with `rows` rows in two threaded passes: count(i) is the number of entries of row i,
+/// then fill(i, d) writes them to f.col and f.val from index d on.
+template <class Count, class Fill>
+void fill_rows(CsrMatrixF& f, std::size_t rows, Count count, Fill fill) {
+  f.rows = rows;
+  f.row_start.resize(rows + 1);
+  f.row_start[0] = 0;
+#pragma omp parallel for num_threads(threads_for(rows)) schedule(static)
+  for (std::size_t i = 0; i < rows; ++i) f.row_start[i + 1] = count(i);
+  for (std::size_t i = 0; i < rows; ++i) f.row_start[i + 1] += f.row_start[i];
+  f.col.resize(f.row_start[rows]);
+  f.val.resize(f.row_start[rows]);
+#pragma omp parallel for num_threads(threads_for(rows)) schedule(static)
+  for (std::size_t i = 0; i < rows; ++i) fill(i, f.row_start[i]);
+}
+
 /// The sweeps' copy of a square matrix: each row's strictly lower entries, then its strictly
 /// upper ones (each in their stored order), rounded to single precision (see to_single), without
 /// the diagonal: mid[i] is where row i's upper part starts, inv_d[i] = 1 / a_ii as the sweeps see
@@ -113,34 +129,26 @@ void multiply(const M& a, const std::vector<double>& x, double* y) {
 /// made by it every time step.
 void split_to_single(const CsrMatrix& a, CsrMatrixF& f, std::vector<std::uint32_t>& mid,
                      std::vector<double>& inv_d) {
-  const std::size_t n = a.rows;
-  f.rows = n;
-  f.row_start.resize(n + 1);
-  mid.resize(n);
-  inv_d.resize(n);
-  f.row_start[0] = 0;
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t off = 0;
-    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) off += a.col[k] != i;
-    f.row_start[i + 1] = off;
-  }
-  for (std::size_t i = 0; i < n; ++i) f.row_start[i + 1] += f.row_start[i];
-  f.col.resize(f.row_start[n]);
-  f.val.resize(f.row_start[n]);
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t d = f.row_start[i];
-    double inv = 0.0;
-    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-      if (a.col[k] < i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
-    mid[i] = d;
-    for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
-      if (a.col[k] > i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
-      if (a.col[k] == i && float(a.val[k]) != 0.0f) inv = 1.0 / double(float(a.val[k]));
-    }
-    inv_d[i] = inv;
-  }
+  mid.resize(a.rows);
+  inv_d.resize(a.rows);
+  fill_rows(
+      f, a.rows,
+      [&](std::size_t i) {
+        std::uint32_t off = 0;
+        for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) off += a.col[k] != i;
+        return off;
+      },
+      [&](std::size_t i, std::uint32_t d) {
+        double inv = 0.0;
+        for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
+          if (a.col[k] < i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+        mid[i] = d;
+        for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
+          if (a.col[k] > i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+          if (a.col[k] == i && float(a.val[k]) != 0.0f) inv = 1.0 / double(float(a.val[k]));
+        }
+        inv_d[i] = inv;
+      });
 }
 
 /// The matrix with its entries rounded to single precision, for the cycle's sweeps and
@@ -235,25 +243,20 @@ bool VCycle::replace_finest(const CsrMatrix& a, std::span<const std::int32_t> ol
   Level& v = levels_[0];
   split_to_single(a, v.a, v.mid, v.inv_d);
   // P_0's rows follow their fine rows; a row the set-up did not have gets none.
-  CsrMatrixF& p = v.p;
-  p.rows = n;
-  p.row_start.resize(n + 1);
-  p.row_start[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t o = old_of_new[i];
-    p.row_start[i + 1] = p.row_start[i] + (o >= 0 ? p0.row_start[o + 1] - p0.row_start[o] : 0);
-  }
-  p.col.resize(p.row_start[n]);
-  p.val.resize(p.row_start[n]);
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t o = old_of_new[i];
-    if (o < 0) continue;
-    std::copy(p0.col.begin() + p0.row_start[o], p0.col.begin() + p0.row_start[o + 1],
-              p.col.begin() + p.row_start[i]);
-    std::copy(p0.val.begin() + p0.row_start[o], p0.val.begin() + p0.row_start[o + 1],
-              p.val.begin() + p.row_start[i]);
-  }
+  fill_rows(
+      v.p, n,
+      [&](std::size_t i) {
+        const std::int32_t o = old_of_new[i];
+        return o >= 0 ? p0.row_start[o + 1] - p0.row_start[o] : 0u;
+      },
+      [&](std::size_t i, std::uint32_t d) {
+        const std::int32_t o = old_of_new[i];
+        if (o < 0) return;
+        std::copy(p0.col.begin() + p0.row_start[o], p0.col.begin() + p0.row_start[o + 1],
+                  v.p.col.begin() + d);
+        std::copy(p0.val.begin() + p0.row_start[o], p0.val.begin() + p0.row_start[o + 1],
+                  v.p.val.begin() + d);
+      });
   // R_0 = P_0^T: the set-up's restriction with its columns renumbered to the new rows (the
   // same entries as transposing the P_0 above, each row's in the set-up's order).
   std::vector<std::int32_t>& new_of_old = new_of_old_;
@@ -262,28 +265,20 @@ bool VCycle::replace_finest(const CsrMatrix& a, std::span<const std::int32_t> ol
   for (std::size_t i = 0; i < n; ++i)
     if (old_of_new[i] >= 0) new_of_old[std::size_t(old_of_new[i])] = std::int32_t(i);
   const CsrMatrixF& r0 = r0_built_;
-  CsrMatrixF& r = v.r;
-  r.rows = coarse;
-  r.row_start.resize(coarse + 1);
-  r.row_start[0] = 0;
-#pragma omp parallel for num_threads(threads_for(coarse)) schedule(static)
-  for (std::size_t c = 0; c < coarse; ++c) {
-    std::uint32_t kept = 0;
-    for (std::uint32_t k = r0.row_start[c]; k < r0.row_start[c + 1]; ++k)
-      kept += new_of_old[r0.col[k]] >= 0;
-    r.row_start[c + 1] = kept;
-  }
-  for (std::size_t c = 0; c < coarse; ++c) r.row_start[c + 1] += r.row_start[c];
-  r.col.resize(r.row_start[coarse]);
-  r.val.resize(r.row_start[coarse]);
-#pragma omp parallel for num_threads(threads_for(coarse)) schedule(static)
-  for (std::size_t c = 0; c < coarse; ++c) {
-    std::uint32_t d = r.row_start[c];
-    for (std::uint32_t k = r0.row_start[c]; k < r0.row_start[c + 1]; ++k) {
-      const std::int32_t j = new_of_old[r0.col[k]];
-      if (j >= 0) r.col[d] = std::uint32_t(j), r.val[d++] = r0.val[k];
-    }
-  }
+  fill_rows(
+      v.r, coarse,
+      [&](std::size_t c) {
+        std::uint32_t kept = 0;
+        for (std::uint32_t k = r0.row_start[c]; k < r0.row_start[c + 1]; ++k)
+          kept += new_of_old[r0.col[k]] >= 0;
+        return kept;
+      },
+      [&](std::size_t c, std::uint32_t d) {
+        for (std::uint32_t k = r0.row_start[c]; k < r0.row_start[c + 1]; ++k) {
+          const std::int32_t j = new_of_old[r0.col[k]];
+          if (j >= 0) v.r.col[d] = std::uint32_t(j), v.r.val[d++] = r0.val[k];
+        }
+      });
   v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
   return true;
 }

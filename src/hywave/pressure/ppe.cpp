@@ -75,7 +75,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
       const double r2 = norm2(d);
       if (r2 < re_n2) {
         if (mixed) div += dot(vel[j] - vel[i], d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
-        near_surface = near_surface || s.surface[j];
+        if (compression_only) near_surface = near_surface || s.surface[j];
       }
       if (r2 >= re2) continue;
       const double w = mps::weight(std::sqrt(r2), ref.re_lap);
