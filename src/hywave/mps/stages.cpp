@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hywave/mps/operators.hpp"
+#include "hywave/util/parallel.hpp"
 
 namespace hywave::mps {
 
@@ -14,7 +15,7 @@ void explicit_step(ParticleSet& s, const NeighborList& nl, const ReferenceValues
   lap.resize(n);
   const auto& vel = s.velocity;
   const bool viscous = kinematic_viscosity > 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid || !viscous) continue;
     lap[i] = laplacian_at<Vec2>(
@@ -38,7 +39,7 @@ void collisions(ParticleSet& s, const NeighborList& nl, double distance, double 
   du.assign(n, Vec2{0.0, 0.0});
   if (distance <= 0.0) return;
   const double d2 = distance * distance;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid) continue;
     Vec2 acc{0.0, 0.0};
@@ -65,7 +66,7 @@ void collisions(ParticleSet& s, const NeighborList& nl, double distance, double 
 
 void update_number_density(ParticleSet& s, const NeighborList& nl, double re_n) {
   const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i)
     s.number_density[i] =
         number_density_at(i, s.position, nl, re_n, [](std::size_t) { return true; });
@@ -85,14 +86,14 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
   // Neighbourhood minimum P^_i of K&O 1996 eq. (13), for every particle that carries pressure.
   auto& p_min = min_scratch;
   p_min.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     double m = p[i];
     for (std::uint32_t j : nl.of(i))
       if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2) m = std::min(m, p[j]);
     p_min[i] = m;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid) continue;
     // Dummies take the extrapolation P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i), as in
@@ -165,7 +166,7 @@ void particle_shifting(ParticleSet& s, const NeighborList& nl, const ReferenceVa
   const auto& pos = s.position;
   // Pass 1: concentration gradient grad C_i (Lind et al. 2012, eq. 9, with the MPS kernel
   // gradient of K&O 1996 eq. 12 applied to C = 1), for every particle that is not a dummy.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     Vec2 g{0.0, 0.0};
     if (s.kind[i] != Kind::Dummy)
@@ -180,7 +181,7 @@ void particle_shifting(ParticleSet& s, const NeighborList& nl, const ReferenceVa
   const double D = coefficient * ref.l0 * ref.l0;
   const double cap2 = max_shift * max_shift;
   // Pass 2: the shift, tangential only near the surface, and the velocity carried along.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     shift[i] = Vec2{0.0, 0.0};
     du[i] = Vec2{0.0, 0.0};

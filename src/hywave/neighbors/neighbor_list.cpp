@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hywave/util/parallel.hpp"
+
 namespace hywave {
 
 void NeighborList::bin(std::span<const Vec2> pos, double cutoff) {
@@ -62,7 +64,7 @@ void NeighborList::build(std::span<const Vec2> pos, double cutoff) {
     }
   };
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t cnt = 0;
     for_each_candidate(i, [&](std::uint32_t) { ++cnt; });
@@ -71,7 +73,7 @@ void NeighborList::build(std::span<const Vec2> pos, double cutoff) {
   offsets_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts_[i];
   indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = offsets_[i];
     for_each_candidate(i, [&](std::uint32_t j) { indices_[k++] = j; });

@@ -30,6 +30,7 @@
 // deterministic function of the matrix (one process, no threads), so the restarted run sets the
 // same hierarchy up again and its solves are the very same as the uninterrupted run's.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdint>
 #include <stdexcept>
 
@@ -69,6 +70,11 @@ class HypreRuntime {
     int initialized = 0;
     MPI_Initialized(&initialized);
     if (!initialized) {
+      // A process started without mpirun is an MPI singleton; Open MPI would start a support
+      // daemon (orted) for it, which only a program that spawns processes needs, and that costs
+      // about 0.1 s at every start. Ask it not to, unless the user has said otherwise (setenv
+      // keeps an existing value; other MPI libraries ignore the variable).
+      setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
       int provided = 0;
       MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
       owns_mpi_ = true;

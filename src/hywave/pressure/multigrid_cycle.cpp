@@ -21,6 +21,23 @@ int threads_for(std::size_t n) {
   return n >= kMinRowsPerThread * std::size_t(std::max(t, 1)) ? t : 1;
 }
 
+/// Row blocks of the hybrid sweeps for nt threads: block t is [blocks[t], blocks[t + 1]), cut so
+/// that each holds about the same number of stored entries (the sweeps stream them; rows at
+/// walls and near the free surface have fewer than interior ones, so equal row counts leave one
+/// thread waiting for the other). Depends only on the matrix and nt.
+void balanced_blocks(const std::vector<std::uint32_t>& row_start, std::size_t rows, int nt,
+                     std::vector<std::size_t>& blocks) {
+  blocks.assign(std::size_t(nt) + 1, rows);
+  blocks[0] = 0;
+  const double total = rows ? double(row_start[rows]) : 0.0;
+  std::size_t i = 0;
+  for (int t = 1; t < nt; ++t) {
+    const double target = total * t / nt;
+    while (i < rows && double(row_start[i]) < target) ++i;
+    blocks[std::size_t(t)] = i;
+  }
+}
+
 /// x = (D + L_B)^-1 b, forward Gauss-Seidel from a zero guess (L_B: the strictly lower part
 /// within each thread's block; columns outside it read the zero guess), then the residual
 /// r = b - A x. By the sweep's own equations that residual is -(U x) - (the block-external lower
@@ -28,14 +45,15 @@ int threads_for(std::size_t n) {
 /// the lower entries left of the block).
 template <class M>
 void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mid,
+                                const std::vector<std::uint32_t>& min_lower,
+                                const std::vector<std::size_t>& blocks,
                                 const std::vector<double>& inv_d, const std::vector<double>& b,
                                 std::vector<double>& x, std::vector<double>& r) {
-  const std::size_t n = a.rows;
-  const int nt = threads_for(n);
+  const int nt = int(blocks.size()) - 1;
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const std::size_t lo = par::block_begin(n, t, nt), hi = par::block_begin(n, t + 1, nt);
+    const std::size_t lo = blocks[t], hi = blocks[t + 1];
     for (std::size_t i = lo; i < hi; ++i) {
       if (inv_d[i] == 0.0) {
         x[i] = 0.0;
@@ -57,7 +75,7 @@ void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mi
         r[i] = b[i] - s;
         continue;
       }
-      if (lo > 0)
+      if (min_lower[i] < lo)  // only rows near the block's start reach into the block before
         for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k)
           if (a.col[k] < lo) s += a.val[k] * x[a.col[k]];
       r[i] = -s;
@@ -70,14 +88,14 @@ void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mi
 /// read x0, the block's upper entries the values just swept.
 template <class M>
 void backward_sweep(const M& a, const std::vector<std::uint32_t>& mid,
-                    const std::vector<double>& inv_d, const std::vector<double>& b,
-                    const std::vector<double>& old, std::vector<double>& x) {
-  const std::size_t n = a.rows;
-  const int nt = threads_for(n);
+                    const std::vector<std::size_t>& blocks, const std::vector<double>& inv_d,
+                    const std::vector<double>& b, const std::vector<double>& old,
+                    std::vector<double>& x) {
+  const int nt = int(blocks.size()) - 1;
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const std::size_t lo = par::block_begin(n, t, nt), hi = par::block_begin(n, t + 1, nt);
+    const std::size_t lo = blocks[t], hi = blocks[t + 1];
     for (std::size_t i = hi; i-- > lo;) {
       if (inv_d[i] == 0.0) {
         x[i] = old[i];
@@ -128,8 +146,10 @@ void fill_rows(CsrMatrixF& f, std::size_t rows, Count count, Fill fill) {
 /// it (0 where there is no non-zero diagonal). Threaded: a reused hierarchy's finest level is
 /// made by it every time step.
 void split_to_single(const CsrMatrix& a, CsrMatrixF& f, std::vector<std::uint32_t>& mid,
+                     std::vector<std::uint32_t>& min_lower, std::vector<std::size_t>& blocks,
                      std::vector<double>& inv_d) {
   mid.resize(a.rows);
+  min_lower.resize(a.rows);
   inv_d.resize(a.rows);
   fill_rows(
       f, a.rows,
@@ -140,15 +160,21 @@ void split_to_single(const CsrMatrix& a, CsrMatrixF& f, std::vector<std::uint32_
       },
       [&](std::size_t i, std::uint32_t d) {
         double inv = 0.0;
+        std::uint32_t lowest = std::uint32_t(i);
         for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
-          if (a.col[k] < i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+          if (a.col[k] < i) {
+            f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+            lowest = std::min(lowest, a.col[k]);
+          }
         mid[i] = d;
+        min_lower[i] = lowest;
         for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
           if (a.col[k] > i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
           if (a.col[k] == i && float(a.val[k]) != 0.0f) inv = 1.0 / double(float(a.val[k]));
         }
         inv_d[i] = inv;
       });
+  balanced_blocks(f.row_start, f.rows, threads_for(f.rows), blocks);
 }
 
 /// The matrix with its entries rounded to single precision, for the cycle's sweeps and
@@ -226,7 +252,7 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
     const std::size_t n = a[l].rows;
     v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
     const bool coarsest = l + 1 == levels_.size();
-    if (!coarsest || !coarse_direct_) split_to_single(a[l], v.a, v.mid, v.inv_d);
+    if (!coarsest || !coarse_direct_) split_to_single(a[l], v.a, v.mid, v.min_lower, v.blocks, v.inv_d);
     if (!coarsest) {
       CsrMatrix r = transpose(p[l], a[l + 1].rows);
       v.p = to_single(std::move(p[l]));
@@ -247,7 +273,7 @@ bool VCycle::replace_finest(const CsrMatrix& a, std::span<const std::int32_t> ol
     if (o >= std::int32_t(p0.rows))
       throw std::invalid_argument("multigrid: the row map points past the set-up's rows");
   Level& v = levels_[0];
-  split_to_single(a, v.a, v.mid, v.inv_d);
+  split_to_single(a, v.a, v.mid, v.min_lower, v.blocks, v.inv_d);
   // P_0's rows follow their fine rows; a row the set-up did not have gets none.
   fill_rows(
       v.p, n,
@@ -301,9 +327,9 @@ void VCycle::cycle(std::size_t l) {
   Level& v = levels_[l];
   const std::size_t n = v.b.size();
   if (l + 1 == levels_.size() && !coarse_direct_) {  // coarsest, too large to factorize
-    forward_sweep_and_residual(v.a, v.mid, v.inv_d, v.b, v.x, v.t);
+    forward_sweep_and_residual(v.a, v.mid, v.min_lower, v.blocks, v.inv_d, v.b, v.x, v.t);
     std::copy(v.x.begin(), v.x.end(), v.t.begin());
-    backward_sweep(v.a, v.mid, v.inv_d, v.b, v.t, v.x);
+    backward_sweep(v.a, v.mid, v.blocks, v.inv_d, v.b, v.t, v.x);
     return;
   }
   if (l + 1 == levels_.size()) {  // coarsest: exact solve, in place (no allocation)
@@ -313,7 +339,7 @@ void VCycle::cycle(std::size_t l) {
     return;
   }
   Level& c = levels_[l + 1];
-  forward_sweep_and_residual(v.a, v.mid, v.inv_d, v.b, v.x, v.t);
+  forward_sweep_and_residual(v.a, v.mid, v.min_lower, v.blocks, v.inv_d, v.b, v.x, v.t);
   multiply(v.r, v.t, c.b.data());  // restriction
   cycle(l + 1);
   // Coarse-grid correction into t (the backward sweep's starting point).
@@ -324,7 +350,7 @@ void VCycle::cycle(std::size_t l) {
       s += v.p.val[k] * c.x[v.p.col[k]];
     v.t[i] = s;
   }
-  backward_sweep(v.a, v.mid, v.inv_d, v.b, v.t, v.x);
+  backward_sweep(v.a, v.mid, v.blocks, v.inv_d, v.b, v.t, v.x);
 }
 
 }  // namespace hywave::pressure

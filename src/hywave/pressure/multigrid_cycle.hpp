@@ -14,11 +14,11 @@
 // forward one, so the cycle is a symmetric positive definite map for an SPD A, as conjugate
 // gradients need.
 //
-// With T threads the rows of a level are split into T fixed contiguous blocks; each thread
-// sweeps its own block Gauss-Seidel-wise and uses the values from before the sweep for columns in
-// other blocks ("hybrid" Gauss-Seidel, as hypre's relaxation type 3 is with OpenMP). The blocks
-// depend only on the thread count, so the result is reproducible for a given thread count; with
-// one thread it is plain Gauss-Seidel.
+// With T threads the rows of a level are split into T contiguous blocks of about equal numbers of
+// stored entries; each thread sweeps its own block Gauss-Seidel-wise and uses the values from
+// before the sweep for columns in other blocks ("hybrid" Gauss-Seidel, as hypre's relaxation
+// type 3 is with OpenMP). The blocks depend only on the matrix and the thread count, so the
+// result is reproducible for a given thread count; with one thread it is plain Gauss-Seidel.
 //
 // The cycle keeps its matrices with single-precision entries (sums in double): the sweeps stream
 // them, so that cuts their memory traffic by a third, and the cycle stays an exact, symmetric
@@ -79,6 +79,12 @@ class VCycle {
     /// upper ones (from mid[i] on); empty on a coarsest level that is solved densely.
     CsrMatrixF a;
     std::vector<std::uint32_t> mid;
+    /// Smallest column of each row's strictly lower entries (the row itself where it has none):
+    /// the forward sweep's residual reads a row's lower entries again only where they reach into
+    /// an earlier thread's block.
+    std::vector<std::uint32_t> min_lower;
+    /// The hybrid sweeps' row blocks, one per thread (multigrid_cycle.cpp, balanced_blocks).
+    std::vector<std::size_t> blocks;
     std::vector<double> inv_d;    ///< 1 / diag(A_l), 0 where the diagonal is zero
     CsrMatrixF p, r;              ///< P_l and R_l = P_l^T (empty on the coarsest level)
     std::vector<double> b, x, t;  ///< right-hand side, solution, work vector

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hywave/mps/operators.hpp"
+#include "hywave/util/parallel.hpp"
 
 namespace hywave::pressure {
 
@@ -37,7 +38,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   const auto& pos = s.position;
   // Pass 1: row lengths (diagonal + unknown neighbours inside re_lap).
   a.row_start[0] = 0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = sys.particle_of[r];
     std::uint32_t cnt = 1;
@@ -59,7 +60,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   const double re_n2 = ref.re_n * ref.re_n;
   const bool compression_only = p.near_surface_density == "compression";
   const auto& vel = s.velocity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = sys.particle_of[r];
     bool near_surface = false;
@@ -114,7 +115,7 @@ void solid_response_rhs(const ParticleSet& s, const NeighborList& nl,
   const double div_weight = mixed ? -(1.0 - p.relaxation) / dt * (mps::kDim / ref.n0) : 0.0;
   const double re2 = ref.re_lap * ref.re_lap, re_n2 = ref.re_n * ref.re_n;
   const auto& pos = s.position;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = sys.particle_of[r];
     const Vec2 ui = acceleration[i] * dt;  // the velocity change the acceleration makes

@@ -8,6 +8,14 @@
 
 namespace hywave::par {
 
+/// Chunk of the dynamically scheduled loops over particles (or PPE rows) that visit each one's
+/// neighbours. Their cost per item varies with its kind and surroundings (a fluid particle's
+/// full neighbourhood against a dummy that is skipped, a free-surface row against an interior
+/// one), and the particles are sorted by cell, so equal static blocks of a dam break or a channel
+/// differ in work by 10-15 %. Each item writes only its own outputs, so the schedule does not
+/// change any result.
+inline constexpr int kNeighborChunk = 256;
+
 /// First index of the contiguous block t of nt over n items, the fixed split of every loop that
 /// must be reproducible for a given thread count: block t is [block_begin(n, t, nt),
 /// block_begin(n, t + 1, nt)).
