@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "hywave/bem/mesh.hpp"
@@ -64,12 +65,25 @@ void binomial(std::span<const double> in, int width, std::span<double> out) {
   // at the node-to-node (Nyquist) wavenumber, where the explicit MPS-BEM exchange is least
   // damped, and is 1 - O((k l)^2) for resolved waves.
   const int n = static_cast<int>(in.size()), h = width / 2;
+  // w_j = C(2h, h + j), built incrementally from j = -h, once per call (this filter runs in
+  // every product of the implicit coupling: a division per tap and node was most of its cost).
+  // The buffer only grows, so the step loop does not allocate.
+  thread_local std::vector<double> weights;
+  weights.resize(std::max<std::size_t>(weights.size(), std::size_t(2 * h + 1)));
+  double wsum = 0.0, w = 1.0;
+  for (int j = -h; j <= h; ++j) {
+    weights[std::size_t(j + h)] = w;
+    wsum += w;
+    w = w * (h - j) / (h + j + 1);
+  }
+  const double* wc = weights.data() + h;  // wc[j], j = -h..h
   for (int i = 0; i < n; ++i) {
-    double s = 0.0, wsum = 0.0, w = 1.0;  // w = C(2h, h + j), built incrementally from j = -h
-    for (int j = -h; j <= h; ++j) {
-      s += w * mirrored(in, i + j);
-      wsum += w;
-      w = w * (h - j) / (h + j + 1);
+    double s = 0.0;
+    if (i >= h && i + h < n) {  // the window inside the data: no mirroring needed
+      const double* x = in.data() + i;
+      for (int j = -h; j <= h; ++j) s += wc[j] * x[j];
+    } else {
+      for (int j = -h; j <= h; ++j) s += wc[j] * mirrored(in, i + j);
     }
     out[i] = s / wsum;
   }
@@ -465,8 +479,15 @@ void HybridInterface::prepare_implicit(const ParticleSet& s, const NeighborList&
   coupled_start_.assign(1, 0);
   coupled_entries_.clear();
   const auto& pos = s.position;
+  // Only rows within re_lap of the group's dummies can have entries; the others (all but a few
+  // layers above the interface) are skipped without visiting their neighbours.
+  double z_reach = -std::numeric_limits<double>::infinity();
+  for (std::uint32_t j : group_particles_)
+    if (s.kind[j] == Kind::Dummy) z_reach = std::max(z_reach, pos[j].z);
+  z_reach += re_lap_;
   for (std::size_t r = 0; r < sys.particle_of.size(); ++r) {
     const std::uint32_t i = sys.particle_of[r];
+    if (pos[i].z >= z_reach) continue;
     const std::size_t before = coupled_entries_.size();
     for (std::uint32_t j : nl.of(i)) {
       if (s.kind[j] != Kind::Dummy || group_slot_[j] < 0) continue;

@@ -89,8 +89,13 @@ class HypreRuntime {
 };
 
 /// Rows added or removed since the set-up beyond which the hierarchy is not reused: this share
-/// of the system's rows, and at least kMinChangedRows.
-constexpr double kMaxChangedShare = 0.02;
+/// of the system's rows, and at least kMinChangedRows. In a wave channel the free surface's
+/// particles join and leave the system every step, and a 2 % limit set the hierarchy up again
+/// every 5-6 steps (hybrid T = 1 s channel at l0 = 0.005 m: 366 set-ups in 2000 steps, 37 ms each
+/// on one thread); with 5 % its 1.5 s took 84 s instead of 90 s on 2 threads, at 8.6 BiCGSTAB
+/// iterations a step instead of 8.1 (10 % made no further difference: the other limits then
+/// decide). The dam break's set-ups are decided by `reuse` and are unchanged.
+constexpr double kMaxChangedShare = 0.05;
 constexpr std::size_t kMinChangedRows = 16;
 
 class HypreAmg final : public Preconditioner {

@@ -23,7 +23,11 @@ class Bicgstab final : public PressureSolver {
   SolveInfo solve(const LinearOperator& a, std::span<const double> b,
                   std::span<double> x) override {
     const std::size_t n = a.rows();
-    for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_}) v->assign(n, 0.0);
+    for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_}) v->resize(n);
+    // Only p and v are read before they are written (the first direction update); the others
+    // are overwritten, so they are not cleared.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) p_[i] = v_[i] = 0.0;
     SolveInfo info;
     const auto dot = [n](const std::vector<double>& u, const std::vector<double>& w) {
       return par::sum(n, [&](std::size_t i) { return u[i] * w[i]; });
