@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run the hywave benchmarks and write docs/PERFORMANCE.md (issue 5).
 
-  bench.py [--build DIR] [--quick] [--threads 1,2] [--channel] [--out FILE]
+  bench.py [--build DIR] [--quick] [--threads 1,2] [--channel | --channel-hybrid] [--out FILE]
 
 1. Micro-benchmarks: BUILD/bench/hywave_micro_benchmarks (Google Benchmark, JSON output), once
    per thread count (OMP_NUM_THREADS).
@@ -13,7 +13,8 @@
    the differences of the two runs' summaries divided by S, so particle generation, the first
    output frame and the first W steps (whose pressure solve starts from zero) are left out.
 4. --channel: examples/channel_T1.0_h0.5.yaml at l0 = 0.005 m for 20 s on 2 threads, hybrid and
-   with --set hybrid=false (hours; off by default).
+   with --set hybrid=false (hours; off by default). --channel-hybrid: the hybrid run only (about
+   20 minutes), for the time target; the pure-MPS ratio is then reported as not run.
 5. Profile: perf record of the bench dam break (1 thread, a short run) and perf report by symbol,
    grouped by phase; with the micro-benchmarks' PPE matrix-vector product and STREAM triad, how
    near the machine's memory bandwidth the step runs.
@@ -378,12 +379,12 @@ class Bench:
 
     # -- 4. hybrid channel -----------------------------------------------------------------
 
-    def channel(self):
+    def channel(self, pure_mps=True):
         c = self.cfg
         sets = [f"spacing={c['channel_spacing']!r}"]
         hybrid = self.run_case("channel_hybrid", CHANNEL_CASE, c["channel_threads"], c["channel_end"], sets)
-        pure = self.run_case("channel_pure", CHANNEL_CASE, c["channel_threads"], c["channel_end"],
-                             sets + ["hybrid=false"])
+        pure = (self.run_case("channel_pure", CHANNEL_CASE, c["channel_threads"], c["channel_end"],
+                              sets + ["hybrid=false"]) if pure_mps else None)
         return {"hybrid": hybrid, "pure": pure}
 
 
@@ -418,7 +419,7 @@ def micro_section(micro):
            "time per call; per item = per particle (all kinds) for MPS, per interface node for the BEM. "
            "BM_PpeSolve/cg_amg sets its AMG hierarchy up at every call (pressure.amg_reuse = 1, the "
            "worst case); BM_MpsStep runs the case's defaults (solver auto: AMG from 4000 unknowns, "
-           "one hierarchy for up to 8 steps). BM_PpeMatvec and BM_StreamTriad give memory traffic: "
+           "one hierarchy for up to pressure.amg_reuse = 32 steps). BM_PpeMatvec and BM_StreamTriad give memory traffic: "
            "the least the matrix-vector product must move, against what this machine's memory gives.",
            ""]
     for t, entry in micro.items():
@@ -587,6 +588,9 @@ def channel_section(ch, cfg, quick):
             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for key in ("hybrid", "pure"):
         r = ch[key]
+        if r is None:
+            out.append(f"| {key} | not run (`--channel-hybrid`; `--channel` runs it too) | | | | | | | |")
+            continue
         s = r["summary"] or {}
         if r["status"] != "completed":
             out.append(f"| {key} | **failed**: {r['message']} | {fmt_s(r['wall'])} | | | | | | |")
@@ -751,11 +755,13 @@ def write_report(bench, info, results, path):
         lines += [f"| {h_what} | not run (needs --channel) | - |", f"| {r_what} | not run (needs --channel) | - |"]
     else:
         h, p = ch["hybrid"], ch["pure"]
-        hok, pok = h["status"] == "completed", p["status"] == "completed"
+        hok, pok = h["status"] == "completed", p is not None and p["status"] == "completed"
         meas = fmt_s(h["wall"]) if hok else f"run failed ({h['message']})"
         res = na if quick else (pf(h["wall"] < TARGET_CHANNEL_HYBRID_S) if hok else "FAIL (run failed)")
         lines.append(f"| {h_what} | {meas} | {res} |")
-        if hok and pok:
+        if p is None:
+            lines.append(f"| {r_what} | not run (--channel-hybrid: the pure-MPS run needs --channel) | - |")
+        elif hok and pok:
             ratio = p["wall"] / h["wall"]
             lines.append(f"| {r_what} | {ratio:.2f} ({fmt_s(p['wall'])} / {fmt_s(h['wall'])}) | "
                          f"{na if quick else pf(ratio >= TARGET_CHANNEL_RATIO)} |")
@@ -801,7 +807,10 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="small sizes and short runs: a smoke check")
     ap.add_argument("--threads", type=parse_threads, default=[1, 2],
                     help="comma-separated OpenMP thread counts (default: 1,2)")
-    ap.add_argument("--channel", action="store_true", help="also run the hybrid and pure-MPS channel (hours)")
+    chan = ap.add_mutually_exclusive_group()
+    chan.add_argument("--channel", action="store_true", help="also run the hybrid and pure-MPS channel (hours)")
+    chan.add_argument("--channel-hybrid", action="store_true",
+                      help="also run the hybrid channel alone (about 20 minutes)")
     ap.add_argument("--out", help="report file (default: docs/PERFORMANCE.md; --quick: "
                                   "out/bench/quick/PERFORMANCE.md)")
     args = ap.parse_args(argv)
@@ -820,8 +829,8 @@ def main(argv=None):
             "load_before": load_average()}
     results = {"micro": bench.micro_benchmarks(), "dambreak": bench.dambreak(), "sweep": bench.sweep(),
                "profile": bench.profile()}
-    if args.channel:
-        results["channel"] = bench.channel()
+    if args.channel or args.channel_hybrid:
+        results["channel"] = bench.channel(pure_mps=args.channel)
     info["load_after"] = load_average()
     info["elapsed"] = time.perf_counter() - start
     write_report(bench, info, results, out)
