@@ -67,9 +67,9 @@ void binomial(std::span<const double> in, int width, std::span<double> out) {
   const int n = static_cast<int>(in.size()), h = width / 2;
   // w_j = C(2h, h + j), built incrementally from j = -h, once per call (this filter runs in
   // every product of the implicit coupling: a division per tap and node was most of its cost).
-  // The buffer only grows, so the step loop does not allocate.
+  // The buffer keeps its capacity, so the step loop does not allocate.
   thread_local std::vector<double> weights;
-  weights.resize(std::max<std::size_t>(weights.size(), std::size_t(2 * h + 1)));
+  weights.resize(std::size_t(2 * h + 1));
   double wsum = 0.0, w = 1.0;
   for (int j = -h; j <= h; ++j) {
     weights[std::size_t(j + h)] = w;

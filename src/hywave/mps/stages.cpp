@@ -83,15 +83,19 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
   const bool corrected = gradient_model == "corrected_minimum";
   const bool symmetric = gradient_model == "symmetric";
   auto carries_pressure = [&](std::size_t j) { return s.kind[j] != Kind::Dummy; };
-  // Neighbourhood minimum P^_i of K&O 1996 eq. (13), for every particle that carries pressure.
+  // Neighbourhood minimum P^_i of K&O 1996 eq. (13), for every particle that carries pressure
+  // (the symmetric form does not use it).
   auto& p_min = min_scratch;
-  p_min.resize(n);
+  if (!symmetric) {
+    p_min.resize(n);
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
-  for (std::size_t i = 0; i < n; ++i) {
-    double m = p[i];
-    for (std::uint32_t j : nl.of(i))
-      if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2) m = std::min(m, p[j]);
-    p_min[i] = m;
+    for (std::size_t i = 0; i < n; ++i) {
+      double m = p[i];
+      for (std::uint32_t j : nl.of(i))
+        if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2)
+          m = std::min(m, p[j]);
+      p_min[i] = m;
+    }
   }
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
@@ -104,7 +108,6 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
       return p[i] + rho_g * (s.position[i].z - s.position[j].z) -
              density * dot(s.acceleration[j], s.position[j] - s.position[i]);
     };
-    const double p_ref = p_min[i];
     if (symmetric) {
       // Pairwise antisymmetric form (P_i + P_j): the MPS analogue of the momentum-conserving
       // SPH pressure gradient (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, eq. 3.3, equal
@@ -113,6 +116,7 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
                             0.0, ref.re_n, ref.n0, [](std::size_t) { return true; });
       continue;
     }
+    const double p_ref = p_min[i];
     if (!corrected) {
       grad[i] = gradient_at(i, s.position, nl, pressure_seen, p_ref, ref.re_n, ref.n0,
                             [](std::size_t) { return true; });

@@ -30,8 +30,8 @@
 // deterministic function of the matrix (one process, no threads), so the restarted run sets the
 // same hierarchy up again and its solves are the very same as the uninterrupted run's.
 #include <algorithm>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "hywave/io/checkpoint.hpp"

@@ -30,11 +30,11 @@ void balanced_blocks(const std::vector<std::uint32_t>& row_start, std::size_t ro
   blocks.assign(std::size_t(nt) + 1, rows);
   blocks[0] = 0;
   const double total = rows ? double(row_start[rows]) : 0.0;
-  std::size_t i = 0;
-  for (int t = 1; t < nt; ++t) {
+  for (int t = 1; t < nt; ++t) {  // the first row whose entries start at or past t/nt of them
     const double target = total * t / nt;
-    while (i < rows && double(row_start[i]) < target) ++i;
-    blocks[std::size_t(t)] = i;
+    const auto it = std::lower_bound(row_start.begin(), row_start.begin() + std::ptrdiff_t(rows),
+                                     target, [](std::uint32_t v, double x) { return v < x; });
+    blocks[std::size_t(t)] = std::size_t(it - row_start.begin());
   }
 }
 
@@ -43,12 +43,12 @@ void balanced_blocks(const std::vector<std::uint32_t>& row_start, std::size_t ro
 /// r = b - A x. By the sweep's own equations that residual is -(U x) - (the block-external lower
 /// part) x, so only the upper half of each row is read again (and, with more than one thread,
 /// the lower entries left of the block).
-template <class M>
-void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mid,
-                                const std::vector<std::uint32_t>& min_lower,
-                                const std::vector<std::size_t>& blocks,
-                                const std::vector<double>& inv_d, const std::vector<double>& b,
+void forward_sweep_and_residual(const SweepMatrix& m, const std::vector<double>& b,
                                 std::vector<double>& x, std::vector<double>& r) {
+  const CsrMatrixF& a = m.a;
+  const auto &mid = m.mid, &min_lower = m.min_lower;
+  const auto& inv_d = m.inv_d;
+  const auto& blocks = m.blocks;
   const int nt = int(blocks.size()) - 1;
 #pragma omp parallel num_threads(nt)
   {
@@ -86,11 +86,12 @@ void forward_sweep_and_residual(const M& a, const std::vector<std::uint32_t>& mi
 /// x = x0 + (D + U_B)^-1 (b - A x0), backward Gauss-Seidel, the adjoint of the forward sweep,
 /// from x0 (in `old`; x's own values are not read). Lower entries and columns of other blocks
 /// read x0, the block's upper entries the values just swept.
-template <class M>
-void backward_sweep(const M& a, const std::vector<std::uint32_t>& mid,
-                    const std::vector<std::size_t>& blocks, const std::vector<double>& inv_d,
-                    const std::vector<double>& b, const std::vector<double>& old,
-                    std::vector<double>& x) {
+void backward_sweep(const SweepMatrix& m, const std::vector<double>& b,
+                    const std::vector<double>& old, std::vector<double>& x) {
+  const CsrMatrixF& a = m.a;
+  const auto& mid = m.mid;
+  const auto& inv_d = m.inv_d;
+  const auto& blocks = m.blocks;
   const int nt = int(blocks.size()) - 1;
 #pragma omp parallel num_threads(nt)
   {
@@ -143,11 +144,12 @@ void fill_rows(CsrMatrixF& f, std::size_t rows, Count count, Fill fill) {
 /// The sweeps' copy of a square matrix: each row's strictly lower entries, then its strictly
 /// upper ones (each in their stored order), rounded to single precision (see to_single), without
 /// the diagonal: mid[i] is where row i's upper part starts, inv_d[i] = 1 / a_ii as the sweeps see
-/// it (0 where there is no non-zero diagonal). Threaded: a reused hierarchy's finest level is
-/// made by it every time step.
-void split_to_single(const CsrMatrix& a, CsrMatrixF& f, std::vector<std::uint32_t>& mid,
-                     std::vector<std::uint32_t>& min_lower, std::vector<std::size_t>& blocks,
-                     std::vector<double>& inv_d) {
+/// it (0 where there is no non-zero diagonal), with min_lower and the threads' row blocks.
+/// Threaded: a reused hierarchy's finest level is made by it every time step.
+void split_to_single(const CsrMatrix& a, SweepMatrix& m) {
+  CsrMatrixF& f = m.a;
+  auto &mid = m.mid, &min_lower = m.min_lower;
+  auto& inv_d = m.inv_d;
   mid.resize(a.rows);
   min_lower.resize(a.rows);
   inv_d.resize(a.rows);
@@ -174,7 +176,7 @@ void split_to_single(const CsrMatrix& a, CsrMatrixF& f, std::vector<std::uint32_
         }
         inv_d[i] = inv;
       });
-  balanced_blocks(f.row_start, f.rows, threads_for(f.rows), blocks);
+  balanced_blocks(f.row_start, f.rows, threads_for(f.rows), m.blocks);
 }
 
 /// The matrix with its entries rounded to single precision, for the cycle's sweeps and
@@ -252,7 +254,7 @@ void VCycle::build(std::vector<CsrMatrix> a, std::vector<CsrMatrix> p) {
     const std::size_t n = a[l].rows;
     v.b.assign(n, 0.0), v.x.assign(n, 0.0), v.t.assign(n, 0.0);
     const bool coarsest = l + 1 == levels_.size();
-    if (!coarsest || !coarse_direct_) split_to_single(a[l], v.a, v.mid, v.min_lower, v.blocks, v.inv_d);
+    if (!coarsest || !coarse_direct_) split_to_single(a[l], v.a);
     if (!coarsest) {
       CsrMatrix r = transpose(p[l], a[l + 1].rows);
       v.p = to_single(std::move(p[l]));
@@ -273,7 +275,7 @@ bool VCycle::replace_finest(const CsrMatrix& a, std::span<const std::int32_t> ol
     if (o >= std::int32_t(p0.rows))
       throw std::invalid_argument("multigrid: the row map points past the set-up's rows");
   Level& v = levels_[0];
-  split_to_single(a, v.a, v.mid, v.min_lower, v.blocks, v.inv_d);
+  split_to_single(a, v.a);
   // P_0's rows follow their fine rows; a row the set-up did not have gets none.
   fill_rows(
       v.p, n,
@@ -327,9 +329,9 @@ void VCycle::cycle(std::size_t l) {
   Level& v = levels_[l];
   const std::size_t n = v.b.size();
   if (l + 1 == levels_.size() && !coarse_direct_) {  // coarsest, too large to factorize
-    forward_sweep_and_residual(v.a, v.mid, v.min_lower, v.blocks, v.inv_d, v.b, v.x, v.t);
+    forward_sweep_and_residual(v.a, v.b, v.x, v.t);
     std::copy(v.x.begin(), v.x.end(), v.t.begin());
-    backward_sweep(v.a, v.mid, v.blocks, v.inv_d, v.b, v.t, v.x);
+    backward_sweep(v.a, v.b, v.t, v.x);
     return;
   }
   if (l + 1 == levels_.size()) {  // coarsest: exact solve, in place (no allocation)
@@ -339,7 +341,7 @@ void VCycle::cycle(std::size_t l) {
     return;
   }
   Level& c = levels_[l + 1];
-  forward_sweep_and_residual(v.a, v.mid, v.min_lower, v.blocks, v.inv_d, v.b, v.x, v.t);
+  forward_sweep_and_residual(v.a, v.b, v.x, v.t);
   multiply(v.r, v.t, c.b.data());  // restriction
   cycle(l + 1);
   // Coarse-grid correction into t (the backward sweep's starting point).
@@ -350,7 +352,7 @@ void VCycle::cycle(std::size_t l) {
       s += v.p.val[k] * c.x[v.p.col[k]];
     v.t[i] = s;
   }
-  backward_sweep(v.a, v.mid, v.blocks, v.inv_d, v.b, v.t, v.x);
+  backward_sweep(v.a, v.b, v.t, v.x);
 }
 
 }  // namespace hywave::pressure

@@ -40,6 +40,22 @@ struct CsrMatrixF {
   std::vector<float> val;
 };
 
+/// A level's matrix as the cycle's Gauss-Seidel sweeps read it (multigrid_cycle.cpp,
+/// split_to_single).
+struct SweepMatrix {
+  /// A without its diagonal, each row's strictly lower entries first, then its strictly upper
+  /// ones (from mid[i] on), in single precision.
+  CsrMatrixF a;
+  std::vector<std::uint32_t> mid;
+  /// Smallest column of each row's strictly lower entries (the row itself where it has none):
+  /// the forward sweep's residual reads a row's lower entries again only where they reach into
+  /// an earlier thread's block.
+  std::vector<std::uint32_t> min_lower;
+  /// The hybrid sweeps' row blocks, one per thread (multigrid_cycle.cpp, balanced_blocks).
+  std::vector<std::size_t> blocks;
+  std::vector<double> inv_d;  ///< 1 / diag(A), 0 where the diagonal is zero
+};
+
 /// B = A^T for a matrix of `cols` columns.
 CsrMatrix transpose(const CsrMatrix& a, std::size_t cols);
 
@@ -75,17 +91,7 @@ class VCycle {
 
  private:
   struct Level {
-    /// A_l without its diagonal, each row's strictly lower entries first, then its strictly
-    /// upper ones (from mid[i] on); empty on a coarsest level that is solved densely.
-    CsrMatrixF a;
-    std::vector<std::uint32_t> mid;
-    /// Smallest column of each row's strictly lower entries (the row itself where it has none):
-    /// the forward sweep's residual reads a row's lower entries again only where they reach into
-    /// an earlier thread's block.
-    std::vector<std::uint32_t> min_lower;
-    /// The hybrid sweeps' row blocks, one per thread (multigrid_cycle.cpp, balanced_blocks).
-    std::vector<std::size_t> blocks;
-    std::vector<double> inv_d;    ///< 1 / diag(A_l), 0 where the diagonal is zero
+    SweepMatrix a;                ///< A_l for the sweeps; empty on a coarsest level solved densely
     CsrMatrixF p, r;              ///< P_l and R_l = P_l^T (empty on the coarsest level)
     std::vector<double> b, x, t;  ///< right-hand side, solution, work vector
   };
