@@ -3,10 +3,10 @@
 # oscillating with period T = 1.0 s and amplitude 2.5 cm. Linear theory: wavelength
 # 1.51 m (the paper's hybrid result: 1.49 m).
 # --set hybrid=false runs the same tank with particles down to the bottom.
-# Known limit (2026-12-22): the tank has no absorber, so the far wall's reflection builds a
-# standing wave, and in runs past about 15 s fluid passes through the interface row at its nodes
-# (lost from t = 16.9 s at l0 = 0.01 m and from 14.1 s at 0.005 m; the run stops at 1 % lost).
-# For long runs use examples/channel_T1.0_h0.5_long.yaml, whose absorbing zone ran 24 s.
+# The tank has no absorber, so the far wall's reflection builds a standing wave over the tank
+# within about 10 s; runs of 20 s complete at l0 = 0.01 and 0.005 m (interface.kinematics =
+# nonlinear; with the paper's linear kinematics fluid slipped through the interface row at the
+# standing wave's nodes from t = 14-17 s). examples/channel_T1.0_h0.5_long.yaml adds an absorber.
 name: channel_T1.0_h0.5
 description: Plunger-generated regular waves, T = 1.0 s, h = 0.5 m, hybrid with d = 0.15 m
 spacing: 0.01

@@ -479,7 +479,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 146u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 147u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {

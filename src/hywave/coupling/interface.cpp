@@ -218,6 +218,7 @@ HybridInterface::HybridInterface(const Case& c)
       nn > 1 ? (node_x_.back() - node_x_.front()) / static_cast<double>(nn - 1) : l0);
   potential_dummies_ = c.interface.dummy_velocity == "potential";
   quadratic_ = c.interface.bernoulli == "quadratic";
+  advect_ = c.interface.kinematics == "nonlinear";
   const bool periodic = c.interface.mean_flow_filter == "periodic" ||
                         (c.interface.mean_flow_filter == "auto" && c.wavemaker.enabled);
   high_pass_.reset(node_x_.size(), c.interface.mean_flow_time, periodic ? c.wavemaker.period : 0.0);
@@ -306,6 +307,20 @@ void HybridInterface::build_layout(const ParticleSet& s, double dt) {
     }
     group_pinned_[g] = p.x < x0;
     group_relax_[g] = relaxation_weight(p.x);
+  }
+  // Upwind slopes of the row's displacement (the row's particles stand on fixed columns in x).
+  slope_back_.assign(ng, 0.0);
+  slope_fwd_.assign(ng, 0.0);
+  if (advect_) {
+    for (std::size_t k = 0; k + 1 < row_particles_.size(); ++k) {
+      const auto a = static_cast<std::size_t>(group_slot_[row_particles_[k]]);
+      const auto b = static_cast<std::size_t>(group_slot_[row_particles_[k + 1]]);
+      const double dx = row_x_[k + 1] - row_x_[k];
+      if (group_pinned_[a] || group_pinned_[b] || !(dx > 0.0)) continue;
+      const double slope = ((group_z_[b] - group_rest_[b]) - (group_z_[a] - group_rest_[a])) / dx;
+      slope_fwd_[a] = slope;
+      slope_back_[b] = slope;
+    }
   }
   // Columns: the dummies stand in columns under the row's particles; each group particle's
   // column is headed by the row particle within half a spacing of its x (none: its own), and

@@ -17,7 +17,25 @@
 // along it with the right tangential velocity; its dummy columns move rigidly with it, so the
 // wall's number density never changes). Letting the row follow u as well strains it along x by
 // ~k*xi (a few per cent), which the fluid above sees as a spurious density change: a sloshing
-// mode then ran 10% fast. Two safeguards keep the row a clean boundary over long runs:
+// mode then ran 10% fast. Its height eta(x, t) (from rest, per column) follows the kinematic
+// condition of a surface z = eta(x, t) that the fluid slides along with velocity (u, w):
+//   d eta/dt = w - u d eta/dx                 (interface.kinematics = nonlinear, the default)
+// with the slope taken upwind between neighbouring columns. The seed paper's d eta/dt = w
+// (kinematics = linear) drops the second term, which is second order for the waves themselves
+// but not for the row's own short bumps (a few mm over 10-15 cm): the fluid then flows over a
+// bump that does not move with it, the pressure drop over its crest (-rho u^2 k eta, nothing
+// in the linear lower region answers it) raises the potential there, and the bump grows, at
+// up to u k per second, fastest where u along the row is largest. In the 5 m T = 1 s channel
+// without an absorber the reflected wave's standing part doubles u at its nodes, and there the
+// row's bumps grew until fluid slipped between its columns (at t = 16.9 s at l0 = 0.01 m); with
+// the advection the bumps stay at their size of the first seconds and the run completes 20 s.
+// The term's integral along the row is not zero (the exact kinematics balance it by w's change
+// over the displacement, eta dw/dz, which the flat lower region does not give), so the row's mean
+// height moves by a second-order amount: 0.3 mm over those 20 s at l0 = 0.01 m, 0.1 mm at
+// 0.005 m. Adding eta dw/dz (the flux form d eta/dt = w - d(u eta)/dx), or taking the term's mean
+// off, made the row of a steep standing wave fail sooner (tests/verification: its test's case
+// lost fluid at t = 1.4 s and 4.3 s, against 10.6 s with the advective form alone).
+// Safeguards that keep the row a clean boundary over long runs:
 //  * the two row particles next to each end wall are left out of the interpolation to the
 //    nodes, which is continued evenly across the walls instead (dPhi/dx = 0 at a still wall):
 //    the wall corner biases their pressure and would make the row climb there;
@@ -232,10 +250,18 @@ class HybridInterface {
   void move(ParticleSet& s, double dt) const;
   /// Vertical speed of a group particle carrying velocity v: w, less a slow relaxation towards its
   /// height at rest (interface.relaxation_time; see the header).
+  /// With interface.kinematics = nonlinear, also less u d(eta)/dx: the kinematic condition of
+  /// the surface z = eta(x, t) that the fluid slides along with velocity (u, w) (the slope
+  /// upwind, from the layout; see the header).
   double shape_speed(std::size_t g, Vec2 v) const {
-    if (relaxation_time_ <= 0.0) return v.z;
+    double speed = v.z;
+    if (advect_) {
+      const std::size_t col = column_of(g);
+      speed -= v.x * (v.x > 0.0 ? slope_back_[col] : slope_fwd_[col]);
+    }
+    if (relaxation_time_ <= 0.0) return speed;
     const double offset = relaxation_offset(g);
-    return v.z - (group_pinned_[g] ? offset : offset - relax_mean_) / relaxation_time_;
+    return speed - (group_pinned_[g] ? offset : offset - relax_mean_) / relaxation_time_;
   }
   /// The displacement the relaxation pulls back: within the end zones the group particle's
   /// offset from its height at rest, weighted by relaxation_weight; with relaxation = slow, plus
@@ -306,6 +332,10 @@ class HybridInterface {
   bool damp_ = true;
   int damp_width_ = 3;            ///< short_wave_damping_width of the node spacing
   bool quadratic_ = true;         ///< interface.bernoulli == "quadratic"
+  bool advect_ = true;            ///< interface.kinematics == "nonlinear"
+  /// Per group slot (set at the row's particles): the slope of the row's displacement from rest
+  /// towards the previous and the next row particle in x (0 at an end or a pinned neighbour).
+  std::vector<double> slope_back_, slope_fwd_;
   SteadyFlowHighPass high_pass_;  ///< interface.mean_flow_time
   /// Commits the step's potential (phi_eigen_ was solved with the present nodal_ rate): the
   /// short-wave damping, and with mean_flow_time the running means of rate and potential.

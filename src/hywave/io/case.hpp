@@ -145,6 +145,10 @@ struct InterfaceSpec {
   /// Bernoulli equation that integrates the interface potential: "linear" (seed eq. 4,
   /// dPhi/dt = -P/rho - g z) or "quadratic" (adds -|grad Phi|^2 / 2; see interface.hpp).
   std::string bernoulli = "quadratic";
+  /// Kinematic condition that moves the row (coupling/interface.hpp): "linear" (d eta/dt = w, the
+  /// seed paper's) or "nonlinear" (d eta/dt = w - u d eta/dx, the row a surface the fluid slides
+  /// along; upwind slope).
+  std::string kinematics = "nonlinear";
   /// Time constant of the high-pass that keeps steady flow out of the interface (0: off) [s].
   double mean_flow_time = 10.0;
   /// "exponential" (time constant mean_flow_time), "periodic" (mean over one wave-maker period)

@@ -318,6 +318,7 @@ void read_interface(MapReader& r, InterfaceSpec& in) {
   in.dummy_velocity = r.choice("dummy_velocity", in.dummy_velocity, {"potential", "row"});
   in.short_wave_damping = r.boolean("short_wave_damping", in.short_wave_damping);
   in.bernoulli = r.choice("bernoulli", in.bernoulli, {"linear", "quadratic"});
+  in.kinematics = r.choice("kinematics", in.kinematics, {"linear", "nonlinear"});
   in.mean_flow_time = r.number("mean_flow_time", in.mean_flow_time, at_least(0.0));
   in.mean_flow_filter =
       r.choice("mean_flow_filter", in.mean_flow_filter, {"auto", "exponential", "periodic"});
@@ -969,6 +970,7 @@ std::string resolved_case_yaml(const Case& c) {
   emit_name(out, "dummy_velocity", c.interface.dummy_velocity);
   out << YAML::Key << "short_wave_damping" << YAML::Value << c.interface.short_wave_damping;
   emit_name(out, "bernoulli", c.interface.bernoulli);
+  emit_name(out, "kinematics", c.interface.kinematics);
   emit_number(out, "mean_flow_time", c.interface.mean_flow_time);
   emit_name(out, "mean_flow_filter", c.interface.mean_flow_filter);
   out << YAML::EndMap;
