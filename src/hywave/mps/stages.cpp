@@ -74,8 +74,7 @@ void update_number_density(ParticleSet& s, const NeighborList& nl, double re_n) 
 
 void pressure_correction(ParticleSet& s, const NeighborList& nl, const ReferenceValues& ref,
                          double density, double gravity, double dt,
-                         const std::string& gradient_model, std::vector<Vec2>& grad,
-                         std::vector<double>& min_scratch) {
+                         const std::string& gradient_model, std::vector<Vec2>& grad) {
   const std::size_t n = s.size();
   grad.resize(n);
   const double re2 = ref.re_n * ref.re_n;
@@ -83,20 +82,15 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
   const bool corrected = gradient_model == "corrected_minimum";
   const bool symmetric = gradient_model == "symmetric";
   auto carries_pressure = [&](std::size_t j) { return s.kind[j] != Kind::Dummy; };
-  // Neighbourhood minimum P^_i of K&O 1996 eq. (13), for every particle that carries pressure
-  // (the symmetric form does not use it).
-  auto& p_min = min_scratch;
-  if (!symmetric) {
-    p_min.resize(n);
-#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
-    for (std::size_t i = 0; i < n; ++i) {
-      double m = p[i];
-      for (std::uint32_t j : nl.of(i))
-        if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2)
-          m = std::min(m, p[j]);
-      p_min[i] = m;
-    }
-  }
+  // Neighbourhood minimum P^_i of K&O 1996 eq. (13) over the neighbours that carry pressure,
+  // taken for each fluid particle just before its gradient (its neighbours then in cache; the
+  // symmetric form does not use it).
+  auto neighbourhood_minimum = [&](std::size_t i) {
+    double m = p[i];
+    for (std::uint32_t j : nl.of(i))
+      if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2) m = std::min(m, p[j]);
+    return m;
+  };
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid) continue;
@@ -116,7 +110,7 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
                             0.0, ref.re_n, ref.n0, [](std::size_t) { return true; });
       continue;
     }
-    const double p_ref = p_min[i];
+    const double p_ref = neighbourhood_minimum(i);
     if (!corrected) {
       grad[i] = gradient_at(i, s.position, nl, pressure_seen, p_ref, ref.re_n, ref.n0,
                             [](std::size_t) { return true; });

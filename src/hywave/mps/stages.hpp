@@ -37,8 +37,7 @@ void update_number_density(ParticleSet& s, const NeighborList& nl, double re_n);
 void pressure_correction(ParticleSet& s, const NeighborList& nl, const ReferenceValues& ref,
                          double density, double gravity, double dt,
                          const std::string& gradient_model,
-                         std::vector<Vec2>& grad_scratch,
-                         std::vector<double>& min_scratch);
+                         std::vector<Vec2>& grad_scratch);
 
 /// Particle shifting (Lind et al. 2012, JCP 231, eqs. 9-11; the MPS form used by Khayyer et al.
 /// 2017, JCP 332, "optimized particle shifting"): each fluid particle moves by

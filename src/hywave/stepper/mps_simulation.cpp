@@ -278,7 +278,7 @@ StepReport MpsSimulation::advance(double dt) {
   {
     ScopedTimer t(times_.correction);
     mps::pressure_correction(s, neighbors_, ref_, c.fluid.density, gravity_, dt,
-                             c.mps.pressure_gradient, scratch_vec_, scratch_dbl_);
+                             c.mps.pressure_gradient, scratch_vec_);
     if (c.mps.shifting == "fickian")
       mps::particle_shifting(s, neighbors_, ref_, c.mps.shifting_coefficient, 0.1 * c.spacing,
                              scratch_vec_, shift_vec_, shift_du_);

@@ -116,7 +116,6 @@ class MpsSimulation {
   std::size_t n_fluid_initial_ = 0;
   std::vector<Vec2> built_at_;  // positions when the neighbour list was built
   std::vector<Vec2> scratch_vec_;
-  std::vector<double> scratch_dbl_;
   std::vector<Vec2> shift_vec_, shift_du_;  // particle shifting
   std::vector<std::uint8_t> lost_flag_;
   std::vector<Vec2> response_acc_;  // added-mass measurement
