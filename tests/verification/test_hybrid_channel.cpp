@@ -153,26 +153,28 @@ struct Sloshing {
   double row_roughness = 0.0;  // largest row_roughness() of the run, every 0.1 s [m]
 };
 
-/// Mean height of the interface row's particles (the wall row of the interface group).
-double row_mean_height(const ParticleSet& s) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == Kind::Wall && s.group[i] == geometry::kInterfaceGroup) {
-      sum += s.position[i].z;
-      ++n;
-    }
-  return n ? sum / static_cast<double>(n) : 0.0;
-}
-
-/// Root mean square of the second differences of the interface row's heights along x: its bumps
-/// a few spacings long (a smooth wave's share is ~ eta (k l0)^2, 0.01 mm here).
-double row_roughness(const ParticleSet& s) {
+/// The interface row's particles (the wall row of the interface group), by increasing x.
+std::vector<Vec2> interface_row(const ParticleSet& s) {
   std::vector<Vec2> row;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.kind[i] == Kind::Wall && s.group[i] == geometry::kInterfaceGroup)
       row.push_back(s.position[i]);
   std::sort(row.begin(), row.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; });
+  return row;
+}
+
+/// Mean height of the interface row's particles.
+double row_mean_height(const ParticleSet& s) {
+  const std::vector<Vec2> row = interface_row(s);
+  double sum = 0.0;
+  for (Vec2 p : row) sum += p.z;
+  return row.empty() ? 0.0 : sum / static_cast<double>(row.size());
+}
+
+/// Root mean square of the second differences of the interface row's heights along x: its bumps
+/// a few spacings long (a smooth wave's share is ~ eta (k l0)^2, 0.01 mm here).
+double row_roughness(const ParticleSet& s) {
+  const std::vector<Vec2> row = interface_row(s);
   double sum = 0.0;
   for (std::size_t k = 1; k + 1 < row.size(); ++k)
     sum += std::pow(row[k + 1].z - 2.0 * row[k].z + row[k - 1].z, 2);

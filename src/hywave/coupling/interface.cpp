@@ -308,10 +308,11 @@ void HybridInterface::build_layout(const ParticleSet& s, double dt) {
     group_pinned_[g] = p.x < x0;
     group_relax_[g] = relaxation_weight(p.x);
   }
-  // Upwind slopes of the row's displacement (the row's particles stand on fixed columns in x).
-  slope_back_.assign(ng, 0.0);
-  slope_fwd_.assign(ng, 0.0);
+  // Upwind slopes of the row's displacement (the row's particles stand on fixed columns in x;
+  // read by shape_speed only with the nonlinear kinematics).
   if (advect_) {
+    slope_back_.assign(ng, 0.0);
+    slope_fwd_.assign(ng, 0.0);
     for (std::size_t k = 0; k + 1 < row_particles_.size(); ++k) {
       const auto a = static_cast<std::size_t>(group_slot_[row_particles_[k]]);
       const auto b = static_cast<std::size_t>(group_slot_[row_particles_[k + 1]]);
