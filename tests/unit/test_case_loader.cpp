@@ -248,9 +248,11 @@ TEST(CaseLoaderErrors, MissingRequired) {
 TEST(CaseLoaderErrors, BadEnum) {
   expect_error(edited("  negative: allow", "  negative: zero"),
                {"case.yaml", 7, "pressure.negative", "expected one of: clamp, allow"});
-  expect_error(edited("  negative: allow", "  solver: magic"),
-               {"case.yaml", 7, "pressure.solver",
-                "expected one of: auto, bicgstab_amg, bicgstab_jacobi, cg_amg, cg_jacobi"});
+  expect_error(
+      edited("  negative: allow", "  solver: magic"),
+      {"case.yaml", 7, "pressure.solver",
+       "expected one of: auto, bicgstab_amg, bicgstab_jacobi, cg_amg, cg_jacobi, gmres_amg, "
+       "gmres_jacobi"});
   expect_error(edited("kind: front}", "kind: speed}"),
                {"case.yaml", 23, "probes[2].kind", "expected one of: pressure, elevation, front"});
 }

@@ -65,6 +65,28 @@ TEST(PressureSolvers, BicgstabSolvesAnUnsymmetricSystemAndCgRefusesIt) {
   EXPECT_THROW(cg->solve(a, b, x), std::invalid_argument);
 }
 
+TEST(PressureSolvers, GmresSolvesAnUnsymmetricSystemThroughItsRestarts) {
+  // Jacobi-preconditioned, the 1D Laplacian of 200 unknowns needs far more than one cycle of 30
+  // basis vectors: the restarts must carry the solution on, and the least-squares residual the
+  // solver reports must be the true one.
+  const int n = 200;
+  TestOperator a(n, true);
+  std::vector<double> b(n), x(n, 0.0);
+  for (int i = 0; i < n; ++i) b[i] = std::sin(0.1 * i) + 0.3;
+  auto gmres = pressure::make_pressure_solver(
+      "gmres_jacobi", {.tolerance = 1e-10, .max_iterations = 5000, .amg_min_rows = 0});
+  const auto info = gmres->solve(a, b, x);
+  ASSERT_TRUE(info.converged);
+  EXPECT_GT(info.iterations, 30);  // at least one restart
+  const double r = residual(a, b, x);
+  EXPECT_LT(r, 1e-9);
+  EXPECT_LT(info.relative_residual, 1e-10);
+  EXPECT_GT(r, 0.1 * info.relative_residual);
+  // A warm start at the solution returns at once.
+  const auto again = gmres->solve(a, b, x);
+  EXPECT_EQ(again.iterations, 0);
+}
+
 TEST(PressureSolvers, AutoPicksByTheOperatorsSymmetry) {
   const int n = 150;
   for (bool unsym : {false, true}) {
@@ -129,6 +151,50 @@ TEST(PressureSolvers, AmgPreconditioningKeepsTheIterationCountSmall) {
     for (std::size_t i = 0; i < a.rows; ++i) dmax = std::max(dmax, std::abs(xa[i] - xj[i]));
     EXPECT_LT(dmax, 1e-6);
   }
+}
+
+namespace {
+/// Counts the operator products a solver asks for.
+class CountingOperator final : public pressure::LinearOperator {
+ public:
+  explicit CountingOperator(const pressure::CsrMatrix& a) : a_(a), op_(a) {}
+  std::size_t rows() const override { return op_.rows(); }
+  void multiply(std::span<const double> x, std::span<double> y) const override {
+    ++products;
+    op_.multiply(x, y);
+  }
+  void diagonal(std::span<double> d) const override { op_.diagonal(d); }
+  bool symmetric() const override { return false; }
+  const pressure::CsrMatrix* sparse_part() const override { return &a_; }
+  mutable int products = 0;
+
+ private:
+  const pressure::CsrMatrix& a_;
+  pressure::CsrOperator op_;
+};
+}  // namespace
+
+TEST(PressureSolvers, GmresNeedsOneOperatorProductPerIteration) {
+  if (!pressure::amg_available()) GTEST_SKIP() << "built without hypre";
+  // Why GMRES is the coupled hybrid PPE's solver: one product (and one V-cycle) per iteration
+  // against BiCGSTAB's two. On this Laplacian the two need about as many products; on the coupled
+  // channel GMRES needs about 15 % fewer (docs/PERFORMANCE.md).
+  const pressure::CsrMatrix a = grid_laplacian(100);
+  std::vector<double> b(a.rows);
+  for (std::size_t i = 0; i < a.rows; ++i) b[i] = std::cos(0.21 * double(i)) + 0.2;
+  const pressure::SolverOptions o{.tolerance = 1e-10, .max_iterations = 500, .amg_min_rows = 0};
+  CountingOperator g(a), s(a);
+  std::vector<double> xg(a.rows, 0.0), xs(a.rows, 0.0);
+  const auto ig = pressure::make_pressure_solver("gmres_amg", o)->solve(g, b, xg);
+  const auto is = pressure::make_pressure_solver("bicgstab_amg", o)->solve(s, b, xs);
+  ASSERT_TRUE(ig.converged && is.converged);
+  EXPECT_LT(ig.iterations, 30);              // one cycle: no restart
+  EXPECT_EQ(g.products, ig.iterations + 1);  // + the initial residual
+  EXPECT_LE(g.products, s.products);
+  EXPECT_LT(residual(g, b, xg), 1e-9);
+  double dmax = 0.0;
+  for (std::size_t i = 0; i < a.rows; ++i) dmax = std::max(dmax, std::abs(xg[i] - xs[i]));
+  EXPECT_LT(dmax, 1e-6);
 }
 
 TEST(PressureSolvers, AutoTakesAmgFromItsSizeThresholdOn) {
@@ -232,13 +298,18 @@ TEST(BemResponse, FluxOperatorIsTheLinearMapOfTheSolve) {
   Eigen::VectorXd du, dw;
   bem.interface_velocity_response(phi2 - phi1, du, dw);
   EXPECT_LT((du - (u2 - u1)).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_LT((dw - (w2 - w1)).cwiseAbs().maxCoeff(), 1e-10);
+  // Q is applied in single precision (solver.hpp): exact to float rounding of its entries, i.e.
+  // within a few 1e-8 of sum_j |Q_ij dphi_j|.
+  const double w_scale =
+      (bem.interface_flux_operator().cwiseAbs() * (phi2 - phi1).cwiseAbs()).maxCoeff();
+  EXPECT_LT((dw - (w2 - w1)).cwiseAbs().maxCoeff(), 1e-6 * w_scale);
   // At a still vertical wall u = 0 at the corner.
   EXPECT_EQ(u1(0), 0.0);
   EXPECT_EQ(u1(ni - 1), 0.0);
   // A constant potential moves nothing (the rigid-body identity).
   bem.interface_velocity_response(Eigen::VectorXd::Constant(ni, 3.0), du, dw);
-  EXPECT_LT(dw.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(dw.cwiseAbs().maxCoeff(),
+            1e-6 * 3.0 * bem.interface_flux_operator().cwiseAbs().maxCoeff());
 }
 
 TEST(BemResponse, LagrangeWeightsReproduceCubics) {

@@ -26,8 +26,8 @@ class Cg final : public PressureSolver {
       throw std::invalid_argument(
           "pressure solver " + name() +
           " needs a symmetric matrix; the implicit MPS/BEM "
-          "coupling makes it unsymmetric: use pressure.solver auto or bicgstab_" +
-          m_->name());
+          "coupling makes it unsymmetric: use pressure.solver auto, gmres_" +
+          m_->name() + " or bicgstab_" + m_->name());
     const std::size_t n = a.rows();
     r_.resize(n), z_.resize(n), p_.resize(n), q_.resize(n);
     SolveInfo info;

@@ -13,11 +13,35 @@ namespace hywave::pressure {
 
 namespace {
 
-/// CG (cg) or BiCGSTAB, preconditioned by AMG (amg) or Jacobi.
-std::unique_ptr<PressureSolver> make_krylov(bool cg, bool amg, const SolverOptions& o) {
+/// Basis vectors of a GMRES cycle: the coupled hybrid PPE converges in 10-20 iterations with
+/// AMG, so 30 rarely restarts, and 2 x 30 work vectors are small next to the matrix.
+constexpr int kGmresRestart = 30;
+
+enum class Krylov { Cg, Bicgstab, Gmres };
+
+/// The Krylov method, preconditioned by AMG (amg) or Jacobi.
+std::unique_ptr<PressureSolver> make_krylov(Krylov k, bool amg, const SolverOptions& o) {
   auto m = amg ? make_amg_preconditioner(o.amg_reuse) : make_jacobi_preconditioner();
-  return cg ? make_cg(o.tolerance, o.max_iterations, std::move(m))
-            : make_bicgstab(o.tolerance, o.max_iterations, std::move(m));
+  switch (k) {
+    case Krylov::Cg:
+      return make_cg(o.tolerance, o.max_iterations, std::move(m));
+    case Krylov::Bicgstab:
+      return make_bicgstab(o.tolerance, o.max_iterations, std::move(m));
+    case Krylov::Gmres:
+      break;
+  }
+  return make_gmres(o.tolerance, o.max_iterations, kGmresRestart, std::move(m));
+}
+
+/// auto's method: CG for a symmetric operator. For an unsymmetric one GMRES under AMG, which
+/// makes the iteration count small: on the implicitly coupled 5 m channel at l0 = 0.005 m it
+/// needed 14.9 operator products and V-cycles a solve where BiCGSTAB needed 17.6, and each product
+/// carries the dense BEM response (1.5 s simulated: 59 s in the solve against 68 s). Under
+/// Jacobi, BiCGSTAB: there the iteration count runs to the hundreds, GMRES(30) restarts and its
+/// Gram-Schmidt grows with the basis (the 1 m sloshing tank's 5.6 s took 73 s against 59 s).
+Krylov auto_method(bool symmetric, bool amg) {
+  if (symmetric) return Krylov::Cg;
+  return amg ? Krylov::Gmres : Krylov::Bicgstab;
 }
 
 class AutoSolver final : public PressureSolver {
@@ -29,7 +53,8 @@ class AutoSolver final : public PressureSolver {
     const bool amg = amg_available() && a.sparse_part() != nullptr &&
                      static_cast<long>(a.rows()) >= o_.amg_min_rows;
     const int k = (a.symmetric() ? 0 : 1) + (amg ? 2 : 0);
-    if (!solvers_[k]) solvers_[k] = make_krylov(a.symmetric(), amg, o_);  // AMG starts MPI
+    if (!solvers_[k])
+      solvers_[k] = make_krylov(auto_method(a.symmetric(), amg), amg, o_);  // AMG starts MPI
     return solvers_[k]->solve(a, b, x);
   }
   // Which of the four solvers exist, and the state of each that does; load_state makes them
@@ -50,14 +75,14 @@ class AutoSolver final : public PressureSolver {
       }
       if (k >= 2 && !amg_available())
         r.fail("checkpoint holds an AMG pressure solver; this hywave was built without hypre");
-      if (!solvers_[k]) solvers_[k] = make_krylov(k % 2 == 0, k >= 2, o_);
+      if (!solvers_[k]) solvers_[k] = make_krylov(auto_method(k % 2 == 0, k >= 2), k >= 2, o_);
       solvers_[k]->load_state(r);
     }
   }
 
  private:
   SolverOptions o_;
-  std::unique_ptr<PressureSolver> solvers_[4];  // cg/bicgstab x jacobi/amg
+  std::unique_ptr<PressureSolver> solvers_[4];  // symmetric/unsymmetric x jacobi/amg
 };
 
 using Factory = std::function<std::unique_ptr<PressureSolver>(const SolverOptions&)>;
@@ -65,10 +90,12 @@ const std::map<std::string, Factory>& registry() {
   using O = const SolverOptions&;
   static const std::map<std::string, Factory> r = {
       {"auto", [](O o) { return std::make_unique<AutoSolver>(o); }},
-      {"cg_jacobi", [](O o) { return make_krylov(true, false, o); }},
-      {"bicgstab_jacobi", [](O o) { return make_krylov(false, false, o); }},
-      {"cg_amg", [](O o) { return make_krylov(true, true, o); }},
-      {"bicgstab_amg", [](O o) { return make_krylov(false, true, o); }},
+      {"cg_jacobi", [](O o) { return make_krylov(Krylov::Cg, false, o); }},
+      {"bicgstab_jacobi", [](O o) { return make_krylov(Krylov::Bicgstab, false, o); }},
+      {"gmres_jacobi", [](O o) { return make_krylov(Krylov::Gmres, false, o); }},
+      {"cg_amg", [](O o) { return make_krylov(Krylov::Cg, true, o); }},
+      {"bicgstab_amg", [](O o) { return make_krylov(Krylov::Bicgstab, true, o); }},
+      {"gmres_amg", [](O o) { return make_krylov(Krylov::Gmres, true, o); }},
   };
   return r;
 }

@@ -22,10 +22,10 @@ struct SolveInfo {
 };
 
 /// Solves A x = b; x holds the initial guess (warm start). Conjugate gradients need a symmetric
-/// positive definite A; BiCGSTAB takes any non-singular A. Each comes with a Jacobi or an AMG
-/// preconditioner ("cg_jacobi", "bicgstab_amg", ...); "auto" picks the Krylov method by
-/// A.symmetric() and the preconditioner by size: AMG from amg_min_rows unknowns on (when hywave
-/// has hypre), Jacobi below.
+/// positive definite A; BiCGSTAB and GMRES take any non-singular A. Each comes with a Jacobi or an
+/// AMG preconditioner ("cg_jacobi", "gmres_amg", ...); "auto" picks the Krylov method by
+/// A.symmetric() (CG, else GMRES under AMG and BiCGSTAB under Jacobi) and the preconditioner by
+/// size: AMG from amg_min_rows unknowns on (when hywave has hypre), Jacobi below.
 class PressureSolver {
  public:
   virtual ~PressureSolver() = default;
@@ -64,5 +64,8 @@ std::unique_ptr<PressureSolver> make_cg(double tolerance, int max_iterations,
                                         std::unique_ptr<Preconditioner> m);
 std::unique_ptr<PressureSolver> make_bicgstab(double tolerance, int max_iterations,
                                               std::unique_ptr<Preconditioner> m);
+/// Restarted flexible GMRES; `restart` basis vectors per cycle (at most 64).
+std::unique_ptr<PressureSolver> make_gmres(double tolerance, int max_iterations, int restart,
+                                           std::unique_ptr<Preconditioner> m);
 
 }  // namespace hywave::pressure
