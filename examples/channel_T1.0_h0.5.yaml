@@ -13,11 +13,9 @@ spacing: 0.01
 mps: {pressure_gradient: corrected_minimum}   # best wave propagation, see docs/case-format.md
 time:
   end: 10.0
-  # 1.5 ms: 667 steps a period. At l0 = 0.01 m, 20 s, 2 threads, against 1 ms: completed with
-  # nothing lost, wavelength -0.91 % from linear theory (1 ms: +1.22 %), height decay 0.33 % per
-  # wavelength (2.30 %), 294 s of wall time against 473 s (GMRES 14.4 iterations a step against
-  # BiCGSTAB's 8.7 at 1 ms). 2 ms failed at 2.96 s (session 15).
-  dt_max: 1.5e-3
+  # 1 ms. With 1.5 ms the l0 = 0.01 m channel ran its 20 s, but at l0 = 0.005 m fluid slipped
+  # through the interface row at x = 0.95 m from t = 8.3 s and the run stopped at 9.36 s.
+  dt_max: 1.0e-3
   output_interval: 0.1
   probe_interval: 0.02
 geometry:
