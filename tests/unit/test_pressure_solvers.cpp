@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -298,18 +299,19 @@ TEST(BemResponse, FluxOperatorIsTheLinearMapOfTheSolve) {
   Eigen::VectorXd du, dw;
   bem.interface_velocity_response(phi2 - phi1, du, dw);
   EXPECT_LT((du - (u2 - u1)).cwiseAbs().maxCoeff(), 1e-10);
-  // Q is applied in single precision (solver.hpp): exact to float rounding of its entries, i.e.
-  // within a few 1e-8 of sum_j |Q_ij dphi_j|.
-  const double w_scale =
-      (bem.interface_flux_operator().cwiseAbs() * (phi2 - phi1).cwiseAbs()).maxCoeff();
-  EXPECT_LT((dw - (w2 - w1)).cwiseAbs().maxCoeff(), 1e-6 * w_scale);
+  // Q is applied in single precision (solver.hpp): each entry is rounded by at most half a float
+  // epsilon, so dw may differ by eps/2 sum_j |Q_ij dphi_j| (sums in double), beyond the 1e-10 of
+  // the two double solves.
+  const Eigen::MatrixXd abs_q = bem.interface_flux_operator().cwiseAbs();
+  const double half_eps = 0.5 * double(std::numeric_limits<float>::epsilon());
+  const double w_scale = (abs_q * (phi2 - phi1).cwiseAbs()).maxCoeff();
+  EXPECT_LT((dw - (w2 - w1)).cwiseAbs().maxCoeff(), half_eps * w_scale + 1e-10);
   // At a still vertical wall u = 0 at the corner.
   EXPECT_EQ(u1(0), 0.0);
   EXPECT_EQ(u1(ni - 1), 0.0);
   // A constant potential moves nothing (the rigid-body identity).
   bem.interface_velocity_response(Eigen::VectorXd::Constant(ni, 3.0), du, dw);
-  EXPECT_LT(dw.cwiseAbs().maxCoeff(),
-            1e-6 * 3.0 * bem.interface_flux_operator().cwiseAbs().maxCoeff());
+  EXPECT_LT(dw.cwiseAbs().maxCoeff(), half_eps * 3.0 * abs_q.rowwise().sum().maxCoeff() + 1e-9);
 }
 
 TEST(BemResponse, LagrangeWeightsReproduceCubics) {

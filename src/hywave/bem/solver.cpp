@@ -38,12 +38,13 @@ void threaded_product(const Eigen::Ref<const Eigen::MatrixXd>& a,
   }
 }
 
-/// y = A x for a row-major single-precision A (rows x cols), sums in double, rows split over the
-/// threads as in threaded_product. Each row's sum runs in a fixed order, so the result does not
-/// depend on the scheduling.
-void threaded_product(const std::vector<float>& a, Eigen::Index rows, Eigen::Index cols,
-                      const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int nt = rows * cols >= 100000 ? omp_get_max_threads() : 1;
+/// y = A x for a single-precision A, sums in double, rows split over the threads as in the
+/// product above. Each row's sum runs in a fixed order, so the result does not depend on the
+/// scheduling.
+void threaded_product_single(const RowMajorMatrixF& a, const Eigen::VectorXd& x,
+                             Eigen::VectorXd& y) {
+  const Eigen::Index rows = a.rows(), cols = a.cols();
+  const int nt = a.size() >= 100000 ? omp_get_max_threads() : 1;
   const double* xv = x.data();
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (Eigen::Index i = 0; i < rows; ++i) {
@@ -346,21 +347,16 @@ const Eigen::MatrixXd& LowerRegionSolver::interface_flux_operator() {
     // Columns of M^-1 B for the interface data, restricted to the interface-flux unknowns.
     const int ni = n_interface();
     flux_operator_ = solution_operator_.topLeftCorner(ni, ni);
-    flux_operator_f_.resize(std::size_t(ni) * std::size_t(ni));
-    for (int i = 0; i < ni; ++i)
-      for (int j = 0; j < ni; ++j)
-        flux_operator_f_[std::size_t(i) * std::size_t(ni) + std::size_t(j)] =
-            static_cast<float>(flux_operator_(i, j));
+    flux_operator_f_ = flux_operator_.cast<float>();
   }
   return flux_operator_;
 }
 
 void LowerRegionSolver::interface_velocity_response(const Eigen::VectorXd& dphi,
                                                     Eigen::VectorXd& du, Eigen::VectorXd& dw) {
-  interface_flux_operator();
-  const int ni = n_interface();
-  dw.resize(ni);
-  threaded_product(flux_operator_f_, ni, ni, dphi, dw);
+  interface_flux_operator();  // builds Q and its single-precision copy on first use
+  dw.resize(n_interface());
+  threaded_product_single(flux_operator_f_, dphi, dw);
   interface_velocity_from(dphi, nullptr, du, dw);
 }
 

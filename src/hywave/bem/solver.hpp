@@ -39,6 +39,9 @@
 
 namespace hywave::bem {
 
+/// Single-precision row-major dense matrix (the flux operator's copy for the implicit coupling).
+using RowMajorMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 class LowerRegionSolver {
  public:
   /// Assembles and factorizes. The mesh must be a closed polygon (element end points shared);
@@ -104,8 +107,8 @@ class LowerRegionSolver {
   /// Change of the nodal interface velocity (du = d(dphi)/dx, dw = Q dphi) for a change dphi of
   /// the interface potential, walls still; does not touch the state of the last solve(). Q is
   /// applied from a single-precision copy (sums in double): the implicit coupling applies it at
-  /// every iteration of the pressure solve, and streaming 4-byte entries halves the time of
-  /// that memory-bound product; the response is then exact to a relative 1e-7 or so, far below
+  /// every iteration of the pressure solve, and 4-byte entries halve the bytes that
+  /// memory-bound product streams; the response is then exact to a relative 1e-7 or so, far below
   /// the solve's tolerance, and the step's own BEM solve stays in double.
   void interface_velocity_response(const Eigen::VectorXd& dphi, Eigen::VectorXd& du,
                                    Eigen::VectorXd& dw);
@@ -151,9 +154,9 @@ class LowerRegionSolver {
   Eigen::VectorXd interface_x_;
   double x_min_ = 0.0, x_max_ = 0.0, region_size_ = 1.0;
 
-  Eigen::MatrixXd solution_operator_;   // S = M^-1 B: unknowns = S known
-  Eigen::MatrixXd flux_operator_;       // Q, lazily
-  std::vector<float> flux_operator_f_;  // Q in single precision, row-major
+  Eigen::MatrixXd solution_operator_;  // S = M^-1 B: unknowns = S known
+  Eigen::MatrixXd flux_operator_;      // Q, lazily
+  RowMajorMatrixF flux_operator_f_;    // Q in single precision
   double assembly_s_ = 0.0, factorization_s_ = 0.0, rcond_ = 0.0;
 
   // Preallocated per-step buffers.

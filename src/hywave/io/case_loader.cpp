@@ -633,11 +633,10 @@ void read_case(MapReader& root, Case& c, const std::string& default_name) {
   }
   if (!root.dry_run() && c.hybrid && c.interface.coupling == "implicit" &&
       c.pressure.solver.starts_with("cg_"))
-    root.fail("pressure", fmt::format("pressure.solver {} needs a symmetric matrix, which the "
+    root.fail("pressure", fmt::format("pressure.solver {0} needs a symmetric matrix, which the "
                                       "implicit MPS/BEM coupling (interface.coupling = implicit) "
-                                      "does not give; use auto, gmres_{} or bicgstab_{}",
-                                      c.pressure.solver, c.pressure.solver.substr(3),
-                                      c.pressure.solver.substr(3)));
+                                      "does not give; use auto, gmres_{1} or bicgstab_{1}",
+                                      c.pressure.solver, c.pressure.solver.substr(3)));
   if (!root.dry_run() && c.pressure.solver.ends_with("_amg") && !pressure::amg_available())
     root.fail("pressure", fmt::format("pressure.solver {} needs hypre, which this hywave was "
                                       "built without: install libhypre-dev (make deps does) and "

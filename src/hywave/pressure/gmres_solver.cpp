@@ -3,11 +3,11 @@
 // of an implicitly coupled hybrid run. One operator product and one preconditioner application
 // per iteration, against BiCGSTAB's two of each: where the operator product is expensive (the
 // coupled PPE's carries a dense BEM product, coupling/interface.hpp) and the preconditioner
-// makes the iteration count small, that halves the cost of a solve.
+// makes the iteration count small, that saves products (solver.cpp says how many).
 //
-// Arnoldi with classical Gram-Schmidt applied twice ("twice is enough", Giraud et al. 2005): each
-// pass is one sweep over the basis for all the projections and one for the update, so an
-// iteration synchronises the threads four times, whatever the basis size. The preconditioned
+// Arnoldi with classical Gram-Schmidt: one sweep over the basis for all the projections and one
+// for the update, so a pass synchronises the threads twice whatever the basis size; a second
+// pass only when the first cancelled most of the vector (orthogonalise). The preconditioned
 // directions z_j are kept (flexible GMRES), so the solution update needs no further
 // preconditioner application. The residual norm is the one the Givens-rotated least-squares
 // problem gives; each restart recomputes the true residual. Work vectors are kept between calls;
@@ -29,6 +29,8 @@ namespace hywave::pressure {
 namespace {
 
 constexpr int kMaxThreads = 64;
+/// Most basis vectors of a cycle (the restart length is clamped to it).
+constexpr int kMaxBasis = 64;
 
 /// sum_{lo<=i<hi} a_i b_i with four interleaved partial sums (a fixed order: reproducible), so
 /// that the additions need not wait for each other.
@@ -48,7 +50,10 @@ double block_dot(const double* a, const double* b, std::size_t lo, std::size_t h
 class Gmres final : public PressureSolver {
  public:
   Gmres(double tol, int max_it, int restart, std::unique_ptr<Preconditioner> m)
-      : tol_(tol), max_it_(max_it), m_restart_(std::max(restart, 1)), m_(std::move(m)) {}
+      : tol_(tol),
+        max_it_(max_it),
+        m_restart_(std::clamp(restart, 1, kMaxBasis)),
+        m_(std::move(m)) {}
   void save_state(io::CheckpointWriter& w) const override { m_->save_state(w); }
   void load_state(io::CheckpointReader& r) override { m_->load_state(r); }
   std::string name() const override { return "gmres_" + m_->name(); }
@@ -61,7 +66,6 @@ class Gmres final : public PressureSolver {
     z_.resize(static_cast<std::size_t>(m));
     for (auto& v : v_) v.resize(n);
     for (auto& z : z_) z.resize(n);
-    w_.resize(n);
     h_.assign(static_cast<std::size_t>((m + 1) * m), 0.0);
     SolveInfo info;
     const double bnorm = rhs_norm_or_zero_solution(b, x, info);
@@ -69,20 +73,20 @@ class Gmres final : public PressureSolver {
     m_->setup(a);
     int it = 0;
     double rnorm = 0.0;
+    bool breakdown = false;
     while (true) {
-      // True residual at every (re)start.
+      // True residual at every (re)start, and after a breakdown.
       a.multiply(x, v_[0]);
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) v_[0][i] = b[i] - v_[0][i];
       rnorm = std::sqrt(par::sum(n, [&](std::size_t i) { return v_[0][i] * v_[0][i]; }));
-      if (!(rnorm > tol_ * bnorm) || it >= max_it_) break;
+      if (!(rnorm > tol_ * bnorm) || it >= max_it_ || breakdown) break;
       const double inv = 1.0 / rnorm;
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) v_[0][i] *= inv;
       std::fill(g_.begin(), g_.end(), 0.0);
       g_[0] = rnorm;
       int k = 0;  // basis vectors used in this cycle
-      bool breakdown = false;
       while (k < m && it < max_it_) {
         m_->apply(v_[k], z_[k]);
         double* w = v_[static_cast<std::size_t>(k) + 1].data();  // becomes the next basis vector
@@ -129,13 +133,7 @@ class Gmres final : public PressureSolver {
           x[i] += s;
         }
       }
-      if (breakdown) {
-        a.multiply(x, w_);
-        rnorm =
-            std::sqrt(par::sum(n, [&](std::size_t i) { return (b[i] - w_[i]) * (b[i] - w_[i]); }));
-        break;
-      }
-      if (rnorm <= tol_ * bnorm) break;  // the least-squares residual; no restart needed
+      if (!breakdown && rnorm <= tol_ * bnorm) break;  // the least-squares residual; no restart
     }
     info.iterations = it;
     info.relative_residual = rnorm / bnorm;
@@ -149,11 +147,12 @@ class Gmres final : public PressureSolver {
   /// Daniel, Gragg, Kaufman & Stewart 1976), h the sum of the passes' projections; returns ||w||.
   double orthogonalise(int k, double* h, double* w, std::size_t n) {
     for (int j = 0; j < k; ++j) h[j] = 0.0;
-    const double* vp[64];
+    constexpr std::size_t kStride = kMaxBasis + 1;
+    const double* vp[kMaxBasis];
     for (int j = 0; j < k; ++j) vp[j] = v_[static_cast<std::size_t>(j)].data();
-    std::array<double, kMaxThreads * 65> partial{};  // per block: k projections and ||w||^2
+    std::array<double, kMaxThreads * kStride> partial;  // per block: k projections and ||w||^2
     std::array<double, kMaxThreads> partial_norm{};
-    double proj[65];
+    double proj[kStride];
     const int nt = std::min(omp_get_max_threads(), kMaxThreads);
     double before = 0.0, after = 0.0;
     for (int pass = 0; pass < 2; ++pass) {
@@ -161,14 +160,14 @@ class Gmres final : public PressureSolver {
       {
         const int t = omp_get_thread_num(), T = omp_get_num_threads();
         const std::size_t lo = par::block_begin(n, t, T), hi = par::block_begin(n, t + 1, T);
-        double* pt = &partial[static_cast<std::size_t>(t) * 65];
+        double* pt = &partial[static_cast<std::size_t>(t) * kStride];
         for (int j = 0; j < k; ++j) pt[j] = block_dot(vp[j], w, lo, hi);
         pt[k] = pass == 0 ? block_dot(w, w, lo, hi) : 0.0;
 #pragma omp barrier
 #pragma omp single
         for (int j = 0; j <= k; ++j) {
           double s = 0.0;
-          for (int u = 0; u < T; ++u) s += partial[static_cast<std::size_t>(u) * 65 + j];
+          for (int u = 0; u < T; ++u) s += partial[static_cast<std::size_t>(u) * kStride + j];
           proj[j] = s;
         }
         // (the implicit barrier of single)
@@ -195,15 +194,15 @@ class Gmres final : public PressureSolver {
   int m_restart_;
   std::unique_ptr<Preconditioner> m_;
   std::vector<std::vector<double>> v_, z_;  // Arnoldi basis (m + 1) and preconditioned directions
-  std::vector<double> w_, h_;               // h: column-major (m + 1) x m
-  std::array<double, 65> g_{}, cs_{}, sn_{}, y_{};
+  std::vector<double> h_;                   // column-major (m + 1) x m
+  std::array<double, kMaxBasis + 1> g_{}, cs_{}, sn_{}, y_{};
 };
 
 }  // namespace
 
 std::unique_ptr<PressureSolver> make_gmres(double tolerance, int max_iterations, int restart,
                                            std::unique_ptr<Preconditioner> m) {
-  return std::make_unique<Gmres>(tolerance, max_iterations, std::min(restart, 64), std::move(m));
+  return std::make_unique<Gmres>(tolerance, max_iterations, restart, std::move(m));
 }
 
 }  // namespace hywave::pressure
