@@ -49,6 +49,10 @@ target_compile_definitions(hywave_core PUBLIC HYWAVE_VERSION="${PROJECT_VERSION}
 target_link_libraries(hywave_core PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX PRIVATE yaml-cpp
                       ZLIB::ZLIB)
 target_compile_options(hywave_core PRIVATE -Wall -Wextra -Wpedantic)
+# IEEE results unchanged (no -ffast-math): sqrt need not set errno and floating-point operations
+# are taken not to trap, which lets the compiler vectorise the neighbour loops' square roots and
+# divisions (mps/operators.hpp, for_each_within).
+target_compile_options(hywave_core PRIVATE -fno-math-errno -fno-trapping-math)
 
 # hypre (Debian's libhypre-dev, MPI-based) for the algebraic multigrid pressure preconditioner.
 # Optional: without it the *_amg pressure solvers are refused with a message.

@@ -275,7 +275,6 @@ LowerRegionSolver::LowerRegionSolver(BoundaryMesh mesh) : mesh_(std::move(mesh))
   factorization_s_ = seconds_since(t_factor);
 
   known_.setZero(ni + nq);
-  unknown_.setZero(n);
   q_interface_.setZero(ni);
   phi_walls_.setZero(n_wall_nodes());
   phi_nodes_.setZero(n);
@@ -326,12 +325,19 @@ void LowerRegionSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& phi_inter
 
 void LowerRegionSolver::back_substitute() {
   const int ni = n_interface();
-  // M x = B k  =>  x = S k. All buffers are preallocated.
-  threaded_product(solution_operator_, known_, unknown_);
-  q_interface_ = unknown_.head(ni);
-  phi_walls_ = unknown_.tail(n_wall_nodes());
+  // M x = B k  =>  x = S k. All buffers are preallocated. A step needs only the interface flux,
+  // S's first ni rows (and only their first ni columns while the walls are still: the rest
+  // multiplies zeros); the wall potentials are formed when asked for (complete_walls), which
+  // takes the per-step product from the whole S (34 MB at l0 = 0.005 m in the 5 m channel,
+  // streamed from memory every step) to a quarter or a half of it.
+  const int nw = n_walls();
+  const bool walls_still = known_.tail(nw).isZero(0.0);
+  if (walls_still)
+    threaded_product(solution_operator_.topLeftCorner(ni, ni), known_.head(ni), q_interface_);
+  else
+    threaded_product(solution_operator_.topRows(ni), known_, q_interface_);
+  walls_stale_ = true;
   for (int k = 0; k < ni; ++k) phi_nodes_(interface_nodes_[k]) = known_(k);
-  for (int k = 0; k < n_wall_nodes(); ++k) phi_nodes_(wall_nodes_[k]) = phi_walls_(k);
   for (int e = 0; e < static_cast<int>(mesh_.size()); ++e) {
     const int k = wall_element_slot_[e];
     for (int a = 0; a < 2; ++a) {
@@ -405,7 +411,16 @@ void LowerRegionSolver::interface_velocity_at(std::span<const double> x,
   for (std::size_t i = 0; i < x.size(); ++i) out[i] = interface_velocity_at(x[i]);
 }
 
+void LowerRegionSolver::complete_walls() const {
+  if (!walls_stale_) return;
+  const int nwn = n_wall_nodes();
+  threaded_product(solution_operator_.bottomRows(nwn), known_, phi_walls_);
+  for (int k = 0; k < nwn; ++k) phi_nodes_(wall_nodes_[k]) = phi_walls_(k);
+  walls_stale_ = false;
+}
+
 double LowerRegionSolver::potential_at(Vec2 p) const {
+  complete_walls();
   double phi = 0.0;
   for (std::size_t e = 0; e < mesh_.size(); ++e) {
     const Element& el = mesh_[e];

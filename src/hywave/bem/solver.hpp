@@ -89,8 +89,14 @@ class LowerRegionSolver {
 
   /// Results of the last solve().
   const Eigen::VectorXd& interface_flux() const { return q_interface_; }  ///< dphi/dz at z=-d
-  const Eigen::VectorXd& wall_potential() const { return phi_walls_; }    ///< at wall_nodes()
-  const Eigen::VectorXd& node_potential() const { return phi_nodes_; }    ///< at all nodes
+  const Eigen::VectorXd& wall_potential() const {  ///< at wall_nodes()
+    complete_walls();
+    return phi_walls_;
+  }
+  const Eigen::VectorXd& node_potential() const {  ///< at all nodes
+    complete_walls();
+    return phi_nodes_;
+  }
   /// Flux at element ends: entry 2e (p0) and 2e + 1 (p1) of element e, mesh order.
   const Eigen::VectorXd& element_flux() const { return q_ends_; }
 
@@ -135,6 +141,9 @@ class LowerRegionSolver {
  private:
   void build_nodes();
   void back_substitute();
+  /// The wall potentials of the last solve(), formed on first request after it (a step itself
+  /// needs only the interface flux).
+  void complete_walls() const;
   void compute_interface_velocity();
   /// u from the interface potential phi by the difference stencil, and the corner values of u
   /// and w (w holds the flux on entry): u at a corner is the wall's prescribed velocity taken
@@ -160,8 +169,10 @@ class LowerRegionSolver {
   double assembly_s_ = 0.0, factorization_s_ = 0.0, rcond_ = 0.0;
 
   // Preallocated per-step buffers.
-  Eigen::VectorXd known_, unknown_;
-  Eigen::VectorXd q_interface_, phi_walls_, phi_nodes_, q_ends_;
+  Eigen::VectorXd known_;
+  Eigen::VectorXd q_interface_, q_ends_;
+  mutable Eigen::VectorXd phi_walls_, phi_nodes_;  // wall part formed by complete_walls()
+  mutable bool walls_stale_ = false;
   Eigen::VectorXd u_nodes_, w_nodes_;
   // Second-order first-derivative stencil weights on the interface nodes (3 per node).
   Eigen::Matrix<double, Eigen::Dynamic, 3> du_weights_;

@@ -97,14 +97,16 @@ int short_wave_damping_width(double spacing) {
 
 // With the 3-point B (spacing 0.01 m and coarser) the response is 1 - sin^4(k l / 2) per
 // application: 1 - 1.6e-7 for a wave of 150 nodes per wavelength, 0.99 at 10 nodes, 0.88 at 5.
-void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work) {
+// `strength` scales the correction (1: the full (I - B)^2; below 1 a partial pass).
+void damp_short_waves(std::vector<double>& phi, int width, double strength,
+                      std::vector<double>& work) {
   const std::size_t n = phi.size();
   work.resize(2 * n);
   const std::span<double> d1(work.data(), n), bd(work.data() + n, n);
   binomial(phi, width, bd);
   for (std::size_t i = 0; i < n; ++i) d1[i] = phi[i] - bd[i];  // (I - B) phi
   binomial(d1, width, bd);
-  for (std::size_t i = 0; i < n; ++i) phi[i] -= d1[i] - bd[i];  // phi - (I - B)^2 phi
+  for (std::size_t i = 0; i < n; ++i) phi[i] -= strength * (d1[i] - bd[i]);  // phi - (I - B)^2 phi
 }
 
 void SteadyFlowHighPass::reset(std::size_t nodes, double tau, double window) {
@@ -432,7 +434,15 @@ void HybridInterface::commit_potential(double dt) {
   // nodal_ still holds this step's rate (the one phi_eigen_ was solved with).
   const std::size_t nn = node_x_.size();
   for (std::size_t k = 0; k < nn; ++k) phi_[k] += dt * high_pass_.rate(k, nodal_[k]);
-  if (damp_) damp_short_waves(phi_, damp_width_, damp_work_);
+  if (damp_) {
+    // One full pass a step up to kShortWaveStep; a longer step takes ceil(dt / kShortWaveStep)
+    // passes that together damp as much as the steps of kShortWaveStep they stand for, so the
+    // row's short bumps are not left to grow by taking longer steps.
+    const int passes = std::max(1, static_cast<int>(std::ceil(dt / kShortWaveStep - 1e-9)));
+    const double strength = passes == 1 ? 1.0 : dt / (passes * kShortWaveStep);
+    for (int pass = 0; pass < passes; ++pass)
+      damp_short_waves(phi_, damp_width_, strength, damp_work_);
+  }
   if (absorber_) absorber_->damp(node_x_, phi_, dt);  // the lower region's part of the beach
   high_pass_.update(nodal_, phi_, dt);
 }
@@ -446,7 +456,11 @@ void HybridInterface::group_velocities(const Eigen::VectorXd& un, const Eigen::V
                                        std::vector<Vec2>& out) const {
   const int m = static_cast<int>(std::min<std::size_t>(node_x_.size(), 4));
   if (potential_dummies_) deep_.prepare(un, wn);
-  for (std::size_t g = 0; g < group_particles_.size(); ++g) {
+  // Every group particle independently (a few thousand; the implicit coupling evaluates this at
+  // each iteration of the pressure solve).
+  const std::size_t ng = group_particles_.size();
+#pragma omp parallel for schedule(static) if (ng >= 2000)
+  for (std::size_t g = 0; g < ng; ++g) {
     Vec2 v{0.0, 0.0};
     const double depth = potential_dummies_ && !group_pinned_[g] ? group_depth_[g] : 0.0;
     for (int a = 0; a < m; ++a) {
@@ -535,8 +549,10 @@ void HybridInterface::apply_implicit(std::span<const double> x, std::span<double
     dphi_[static_cast<Eigen::Index>(k)] = dt_ * nodal_[k];
   bem_->interface_velocity_response(dphi_, du_, dw_);
   group_velocities(du_, dw_, dv_);
-  // -C x: the PPE equation is A P = b(v_ref) + C (P - P^n).
-  for (std::size_t c = 0; c < coupled_rows_.size(); ++c) {
+  // -C x: the PPE equation is A P = b(v_ref) + C (P - P^n). Rows are distinct: any split.
+  const std::size_t nc = coupled_rows_.size();
+#pragma omp parallel for schedule(static) if (nc >= 2000)
+  for (std::size_t c = 0; c < nc; ++c) {
     double sum = 0.0;
     for (std::uint32_t e = coupled_start_[c]; e < coupled_start_[c + 1]; ++e)
       sum += dot(coupled_entries_[e].second, dv_[coupled_entries_[e].first]);

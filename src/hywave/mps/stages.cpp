@@ -43,7 +43,7 @@ void collisions(ParticleSet& s, const NeighborList& nl, double distance, double 
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != Kind::Fluid) continue;
     Vec2 acc{0.0, 0.0};
-    for (std::uint32_t j : nl.of(i)) {
+    for (std::uint32_t j : nl.within(i, distance)) {
       const Vec2 d = s.position[j] - s.position[i];
       const double r2 = norm2(d);
       if (r2 >= d2 || r2 == 0.0) continue;
@@ -87,7 +87,7 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
   // symmetric form does not use it).
   auto neighbourhood_minimum = [&](std::size_t i) {
     double m = p[i];
-    for (std::uint32_t j : nl.of(i))
+    for (std::uint32_t j : nl.within(i, ref.re_n))
       if (carries_pressure(j) && norm2(s.position[j] - s.position[i]) < re2) m = std::min(m, p[j]);
     return m;
   };
@@ -121,16 +121,14 @@ void pressure_correction(ParticleSet& s, const NeighborList& nl, const Reference
     // exact for linear fields on any particle arrangement, including truncated neighbourhoods.
     Vec2 g{0.0, 0.0};
     double mxx = 0.0, mxz = 0.0, mzz = 0.0;
-    for (std::uint32_t j : nl.of(i)) {
-      const Vec2 d = s.position[j] - s.position[i];
-      const double r2 = norm2(d);
-      if (r2 >= re2 || r2 == 0.0) continue;
-      const double w = ref.re_n / std::sqrt(r2) - 1.0;
-      g += d * ((pressure_seen(j) - p_ref) * w / r2);
-      mxx += d.x * d.x * w / r2;
-      mxz += d.x * d.z * w / r2;
-      mzz += d.z * d.z * w / r2;
-    }
+    for_each_within(i, s.position, nl, ref.re_n,
+                    [&](std::size_t j, Vec2 d, double r2, double, double w) {
+                      if (r2 == 0.0) return;
+                      g += d * ((pressure_seen(j) - p_ref) * w / r2);
+                      mxx += d.x * d.x * w / r2;
+                      mxz += d.x * d.z * w / r2;
+                      mzz += d.z * d.z * w / r2;
+                    });
     const double k = kDim / ref.n0;
     g = g * k;
     mxx *= k; mxz *= k; mzz *= k;
@@ -168,7 +166,7 @@ void particle_shifting(ParticleSet& s, const NeighborList& nl, const ReferenceVa
   for (std::size_t i = 0; i < n; ++i) {
     Vec2 g{0.0, 0.0};
     if (s.kind[i] != Kind::Dummy)
-      for (std::uint32_t j : nl.of(i)) {
+      for (std::uint32_t j : nl.within(i, re)) {
         const Vec2 d = pos[j] - pos[i];
         const double r2 = norm2(d);
         if (r2 >= re2 || r2 == 0.0) continue;
@@ -187,7 +185,7 @@ void particle_shifting(ParticleSet& s, const NeighborList& nl, const ReferenceVa
     Vec2 dr = grad_c[i] * (-D);
     bool near_surface = s.surface[i];
     Vec2 normal_sum = grad_c[i];  // smoothed inward direction: grad C points into the fluid
-    for (std::uint32_t j : nl.of(i)) {
+    for (std::uint32_t j : nl.within(i, re)) {
       const double r2 = norm2(pos[j] - pos[i]);
       if (r2 >= re2 || r2 == 0.0) continue;
       if (s.surface[j]) near_surface = true;
@@ -204,7 +202,7 @@ void particle_shifting(ParticleSet& s, const NeighborList& nl, const ReferenceVa
     if (d2 > cap2) dr = dr * (max_shift / std::sqrt(d2));
     shift[i] = dr;
     Vec2 dv{0.0, 0.0};  // (dr . grad) u over all neighbours (dummies carry the wall velocity)
-    for (std::uint32_t j : nl.of(i)) {
+    for (std::uint32_t j : nl.within(i, re)) {
       const Vec2 d = pos[j] - pos[i];
       const double r2 = norm2(d);
       if (r2 >= re2 || r2 == 0.0) continue;

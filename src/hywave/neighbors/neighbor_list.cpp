@@ -42,7 +42,7 @@ void NeighborList::compute_cell_order(std::span<const Vec2> pos, double cutoff) 
   order_ = sorted_;
 }
 
-void NeighborList::build(std::span<const Vec2> pos, double cutoff) {
+void NeighborList::build(std::span<const Vec2> pos, double cutoff, double near_cutoff) {
   bin(pos, cutoff);
   const std::size_t n = pos.size();
   const double c2 = cutoff * cutoff;
@@ -78,6 +78,30 @@ void NeighborList::build(std::span<const Vec2> pos, double cutoff) {
     std::uint32_t k = offsets_[i];
     for_each_candidate(i, [&](std::uint32_t j) { indices_[k++] = j; });
   }
+  near_cutoff_ = 0.0;
+  if (near_cutoff > 0.0 && near_cutoff < cutoff) build_near(pos, near_cutoff);
+}
+
+void NeighborList::build_near(std::span<const Vec2> pos, double near_cutoff) {
+  const std::size_t n = pos.size();
+  const double c2 = near_cutoff * near_cutoff;
+  near_offsets_.resize(n + 1);
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t cnt = 0;
+    for (std::uint32_t j : of(i)) cnt += norm2(pos[j] - pos[i]) < c2;
+    counts_[i] = cnt;
+  }
+  near_offsets_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) near_offsets_[i + 1] = near_offsets_[i] + counts_[i];
+  near_indices_.resize(near_offsets_[n]);
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = near_offsets_[i];
+    for (std::uint32_t j : of(i))
+      if (norm2(pos[j] - pos[i]) < c2) near_indices_[k++] = j;
+  }
+  near_cutoff_ = near_cutoff;
 }
 
 }  // namespace hywave

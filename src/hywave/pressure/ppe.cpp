@@ -58,6 +58,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
   const double nd_weight = p.relaxation / (dt * dt) / ref.n0;
   const double div_weight = mixed ? -(1.0 - p.relaxation) / dt * (mps::kDim / ref.n0) : 0.0;
   const double re_n2 = ref.re_n * ref.re_n;
+  const double reach = std::max(ref.re_lap, ref.re_n);
   const bool compression_only = p.near_surface_density == "compression";
   const auto& vel = s.velocity;
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
@@ -71,22 +72,22 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
     double inertia = 0.0;  // sum_j w a_j.(r_j - r_i) over dummies of accelerating walls
     double div =
         0.0;  // sum_j (u_j - u_i).r_ij / r^2 w, over all kinds (dummies carry wall velocity)
-    for (std::uint32_t j : nl.of(i)) {
-      const Vec2 d = pos[j] - pos[i];
-      const double r2 = norm2(d);
+    mps::for_each_within(i, pos, nl.of(i), reach, ref.re_lap, [&](std::size_t j, Vec2 d,
+                                                                   double r2, double rr,
+                                                                   double w_lap) {
       if (r2 < re_n2) {
-        if (mixed) div += dot(vel[j] - vel[i], d) * mps::weight(std::sqrt(r2), ref.re_n) / r2;
+        if (mixed) div += dot(vel[j] - vel[i], d) * mps::weight(rr, ref.re_n) / r2;
         if (compression_only) near_surface = near_surface || s.surface[j];
       }
-      if (r2 >= re2) continue;
-      const double w = mps::weight(std::sqrt(r2), ref.re_lap);
+      if (r2 >= re2) return;
+      const double w = rr < ref.re_lap ? w_lap : 0.0;  // mps::weight(rr, re_lap)
       if (s.kind[j] == Kind::Dummy) {
         // Dummy pressure extrapolated from i with the momentum balance of the wall's fluid:
         // P_j = P_i + rho g (z_i - z_j) - rho a_j.(r_j - r_i), a Neumann condition
         // dP/dn = rho (g - a).n at a wall accelerating with a; it goes to the right-hand side.
         hydro += w * (pos[i].z - pos[j].z);
         inertia += w * dot(s.acceleration[j], d);
-        continue;
+        return;
       }
       sum_w += w;
       if (sys.row_of[j] >= 0) {
@@ -94,7 +95,7 @@ void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::Refer
         a.val[k] = -c * w;
         ++k;
       }
-    }
+    });
     a.col[diag] = static_cast<std::uint32_t>(r);
     a.val[diag] = c * sum_w + compress;
     double dn = s.number_density[i] - ref.n0;

@@ -47,6 +47,7 @@ MpsSimulation::MpsSimulation(const Case& c)
   }
   skin_ = 0.5 * c.spacing;
   cutoff_ = std::max(ref_.re_n, ref_.re_lap) + skin_;
+  near_cutoff_ = std::min(ref_.re_n, ref_.re_lap) + skin_;  // the short-range operators' list
   domain_ = c.limits;
   if (!(domain_.x_min < domain_.x_max && domain_.z_min < domain_.z_max)) {
     Vec2 lo = particles_.position[0], hi = lo;
@@ -101,7 +102,7 @@ void MpsSimulation::refresh_neighbors() {
   ScopedTimer t(times_.neighbors);
   neighbors_.compute_cell_order(particles_.position, cutoff_);
   particles_.permute(neighbors_.order());
-  neighbors_.build(particles_.position, cutoff_);
+  neighbors_.build(particles_.position, cutoff_, near_cutoff_);
   built_at_ = particles_.position;
   rebuild_ = false;
 }
@@ -334,7 +335,7 @@ void MpsSimulation::load_state(io::CheckpointReader& r) {
     r.fail("checkpoint and case differ in whether the run is hybrid");
   if (interface_) interface_->load_state(r);
   solver_->load_state(r);
-  if (!rebuild_) neighbors_.build(built_at_, cutoff_);  // the list the next step would use
+  if (!rebuild_) neighbors_.build(built_at_, cutoff_, near_cutoff_);  // the list the next step would use
 }
 
 std::size_t MpsSimulation::remove_lost_particles() {
