@@ -70,7 +70,7 @@ double damped_share(double lambda, double l) {
   auto phi =
       sample(n, [&](int i) { return std::cos(2 * std::numbers::pi * (i - mid) * l / lambda); });
   std::vector<double> work;
-  coupling::damp_short_waves(phi, coupling::short_wave_damping_width(l), 1.0, work);
+  coupling::damp_short_waves(phi, coupling::short_wave_damping_width(l), work);
   return 1.0 - phi[mid];
 }
 }  // namespace

@@ -2,6 +2,8 @@
 // quadratic fields (interior particles), reference values as published.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "hywave/mps/kernel.hpp"
 #include "hywave/mps/operators.hpp"
 
@@ -79,3 +81,48 @@ TEST_P(OperatorExactness, GradientOfLinearAndLaplacianOfQuadraticFields) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Radii, OperatorExactness, ::testing::Values(2.1, 3.1, 4.0));
+
+// The operators' blocked, vectorised visit (for_each_within) over the near list gives the very
+// numbers of a plain loop over the full list (same terms, same order), on a jittered cloud whose
+// neighbour counts are not multiples of the block.
+TEST(MpsOperators, BlockedVisitOverTheNearListEqualsAPlainLoopBitForBit) {
+  const double l0 = 0.01;
+  const auto ref = mps::reference_values(l0, 2.1, 4.0);
+  std::vector<Vec2> pos;
+  unsigned seed = 12345;
+  auto jitter = [&] {
+    seed = seed * 1103515245u + 12345u;
+    return (double((seed >> 8) & 0xffff) / 65535.0 - 0.5) * 0.3 * l0;
+  };
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 40; ++i) pos.push_back({i * l0 + jitter(), j * l0 + jitter()});
+  const double skin = 0.5 * l0;
+  NeighborList nl;
+  nl.build(pos, ref.re_lap + skin, ref.re_n + skin);
+  ASSERT_GT(nl.near_cutoff(), 0.0);
+  std::vector<double> f(pos.size());
+  for (std::size_t j = 0; j < pos.size(); ++j) f[j] = std::sin(3.0 * pos[j].x) + pos[j].z * pos[j].z;
+  auto all = [](std::size_t) { return true; };
+  auto field = [&](std::size_t j) { return f[j]; };
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    double n = 0.0, lap = 0.0;
+    Vec2 g{0.0, 0.0};
+    const double rn2 = ref.re_n * ref.re_n, rl2 = ref.re_lap * ref.re_lap;
+    for (std::uint32_t j : nl.of(i)) {  // the loops the operators had
+      const Vec2 d = pos[j] - pos[i];
+      const double r2 = norm2(d);
+      if (r2 < rn2) {
+        n += ref.re_n / std::sqrt(r2) - 1.0;
+        g += d * ((f[j] - f[i]) * (ref.re_n / std::sqrt(r2) - 1.0) / r2);
+      }
+      if (r2 < rl2) lap += (f[j] - f[i]) * (ref.re_lap / std::sqrt(r2) - 1.0);
+    }
+    ASSERT_EQ(mps::number_density_at(i, pos, nl, ref.re_n, all), n) << i;
+    const Vec2 gg = mps::gradient_at(i, pos, nl, field, f[i], ref.re_n, ref.n0, all);
+    ASSERT_EQ(gg.x, g.x * (mps::kDim / ref.n0)) << i;
+    ASSERT_EQ(gg.z, g.z * (mps::kDim / ref.n0)) << i;
+    ASSERT_EQ(mps::laplacian_at<double>(i, pos, nl, field, ref.re_lap, ref.n0_lap, ref.lambda, all),
+              lap * (2.0 * mps::kDim / (ref.lambda * ref.n0_lap)))
+        << i;
+  }
+}

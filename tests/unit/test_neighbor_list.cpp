@@ -69,3 +69,39 @@ TEST(NeighborList, CellOrderGroupsParticlesAndKeepsAnswers) {
   for (std::size_t k = 1; k < q.size(); ++k) near += norm(q[k] - q[k - 1]) < 2 * cutoff;
   EXPECT_GT(near, q.size() * 8 / 10);
 }
+
+// The near list holds exactly the pairs closer than its cutoff, in the full list's order (so
+// operators summing over it add the same terms in the same order); within() picks it only for
+// radii it covers.
+TEST(NeighborList, NearListIsTheOrderedSubsequenceWithinItsCutoff) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> p(2500);
+  for (auto& r : p) r = {u(rng), 0.6 * u(rng)};
+  p[5] = p[6];  // a coincident pair
+  const double cutoff = 0.09, near = 0.05;
+  NeighborList nl;
+  nl.build(p, cutoff, near);
+  EXPECT_EQ(nl.near_cutoff(), near);
+  const auto ref = brute_force(p, near);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::vector<std::uint32_t> expected;  // the full list filtered, order kept
+    for (std::uint32_t j : nl.of(i))
+      if (norm2(p[j] - p[i]) < near * near) expected.push_back(j);
+    const auto got = nl.within(i, near);
+    ASSERT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), expected) << "particle " << i;
+    auto sorted = expected;
+    std::sort(sorted.begin(), sorted.end());
+    ASSERT_EQ(sorted, ref[i]) << "particle " << i;
+    total += got.size();
+    // A radius beyond the near cutoff gets the full list.
+    ASSERT_EQ(nl.within(i, 0.06).data(), nl.of(i).data());
+    ASSERT_EQ(nl.within(i, 0.06).size(), nl.of(i).size());
+  }
+  EXPECT_GT(total, 5000u);
+  // Without a near cutoff within() is the full list.
+  nl.build(p, cutoff);
+  EXPECT_EQ(nl.near_cutoff(), 0.0);
+  EXPECT_EQ(nl.within(0, 0.01).size(), nl.of(0).size());
+}

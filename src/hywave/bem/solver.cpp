@@ -326,16 +326,12 @@ void LowerRegionSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& phi_inter
 void LowerRegionSolver::back_substitute() {
   const int ni = n_interface();
   // M x = B k  =>  x = S k. All buffers are preallocated. A step needs only the interface flux,
-  // S's first ni rows (and only their first ni columns while the walls are still: the rest
-  // multiplies zeros); the wall potentials are formed when asked for (complete_walls), which
-  // takes the per-step product from the whole S (34 MB at l0 = 0.005 m in the 5 m channel,
-  // streamed from memory every step) to a quarter or a half of it.
-  const int nw = n_walls();
-  const bool walls_still = known_.tail(nw).isZero(0.0);
-  if (walls_still)
-    threaded_product(solution_operator_.topLeftCorner(ni, ni), known_.head(ni), q_interface_);
-  else
-    threaded_product(solution_operator_.topRows(ni), known_, q_interface_);
+  // S's first ni rows; the wall potentials are formed when asked for (complete_walls), which
+  // halves the bytes of the per-step product (S is 34 MB at l0 = 0.005 m in the 5 m channel,
+  // streamed from memory every step). Each row's sum is the one the whole product made (all
+  // columns, Eigen's order), so the results are the same to the bit; dropping the wall columns
+  // while the walls are still would halve it again but changes the rounding of the sums.
+  threaded_product(solution_operator_.topRows(ni), known_, q_interface_);
   walls_stale_ = true;
   for (int k = 0; k < ni; ++k) phi_nodes_(interface_nodes_[k]) = known_(k);
   for (int e = 0; e < static_cast<int>(mesh_.size()); ++e) {

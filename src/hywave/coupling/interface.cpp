@@ -97,16 +97,14 @@ int short_wave_damping_width(double spacing) {
 
 // With the 3-point B (spacing 0.01 m and coarser) the response is 1 - sin^4(k l / 2) per
 // application: 1 - 1.6e-7 for a wave of 150 nodes per wavelength, 0.99 at 10 nodes, 0.88 at 5.
-// `strength` scales the correction (1: the full (I - B)^2; below 1 a partial pass).
-void damp_short_waves(std::vector<double>& phi, int width, double strength,
-                      std::vector<double>& work) {
+void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work) {
   const std::size_t n = phi.size();
   work.resize(2 * n);
   const std::span<double> d1(work.data(), n), bd(work.data() + n, n);
   binomial(phi, width, bd);
   for (std::size_t i = 0; i < n; ++i) d1[i] = phi[i] - bd[i];  // (I - B) phi
   binomial(d1, width, bd);
-  for (std::size_t i = 0; i < n; ++i) phi[i] -= strength * (d1[i] - bd[i]);  // phi - (I - B)^2 phi
+  for (std::size_t i = 0; i < n; ++i) phi[i] -= d1[i] - bd[i];  // phi - (I - B)^2 phi
 }
 
 void SteadyFlowHighPass::reset(std::size_t nodes, double tau, double window) {
@@ -434,15 +432,7 @@ void HybridInterface::commit_potential(double dt) {
   // nodal_ still holds this step's rate (the one phi_eigen_ was solved with).
   const std::size_t nn = node_x_.size();
   for (std::size_t k = 0; k < nn; ++k) phi_[k] += dt * high_pass_.rate(k, nodal_[k]);
-  if (damp_) {
-    // One full pass a step up to kShortWaveStep; a longer step takes ceil(dt / kShortWaveStep)
-    // passes that together damp as much as the steps of kShortWaveStep they stand for, so the
-    // row's short bumps are not left to grow by taking longer steps.
-    const int passes = std::max(1, static_cast<int>(std::ceil(dt / kShortWaveStep - 1e-9)));
-    const double strength = passes == 1 ? 1.0 : dt / (passes * kShortWaveStep);
-    for (int pass = 0; pass < passes; ++pass)
-      damp_short_waves(phi_, damp_width_, strength, damp_work_);
-  }
+  if (damp_) damp_short_waves(phi_, damp_width_, damp_work_);
   if (absorber_) absorber_->damp(node_x_, phi_, dt);  // the lower region's part of the beach
   high_pass_.update(nodal_, phi_, dt);
 }

@@ -135,17 +135,10 @@ inline constexpr double kShortWaveReferenceSpacing = 0.01;
 /// the damping of a 5 cm feature fell 16-fold from 0.01 to 0.005 m, and at 0.005 m the row of a
 /// steep T = 0.6 s wave over d = 0.1 m grew spikes just past the left end zone and leaked.
 int short_wave_damping_width(double spacing);
-/// One pass of the short-wave damping: phi <- phi - s (I - B)^2 phi, B the binomial filter of
-/// `width` nodes (mirrored ends), s = `strength` in (0, 1]. Response at s = 1:
-/// 1 - (1 - cos^(width-1)(k l / 2))^2: 0 at the node-to-node wave, 1 - O((k l)^4) for resolved ones.
-void damp_short_waves(std::vector<double>& phi, int width, double strength,
-                      std::vector<double>& work);
-/// Time step that one full pass of the short-wave damping stands for [s]: a step of dt up to it
-/// takes one full pass (the configuration measured, at dt = 1 ms), a longer one ceil(dt / it)
-/// passes of strength dt / (passes * it), the same damping per second. With one pass at any dt,
-/// the 5 m T = 1 s channel at l0 = 0.005 m and dt = 1.5 ms grew bumps of 1-3 cm on the row at
-/// x = 0.9-1.0 m from t = 2 s and leaked fluid through it from 8.3 s.
-inline constexpr double kShortWaveStep = 1.0e-3;
+/// One step of the short-wave damping: phi <- phi - (I - B)^2 phi, B the binomial filter of
+/// `width` nodes (mirrored ends). Response 1 - (1 - cos^(width-1)(k l / 2))^2: 0 at the
+/// node-to-node wave, 1 - O((k l)^4) for resolved ones.
+void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work);
 
 /// Depth of the BEM's upper boundary for an interface polyline at depth d: the row's particles,
 /// half a spacing below it (see above) [m].
