@@ -46,11 +46,14 @@ void NeighborList::build(std::span<const Vec2> pos, double cutoff, double near_c
   bin(pos, cutoff);
   const std::size_t n = pos.size();
   const double c2 = cutoff * cutoff;
+  const bool with_near = near_cutoff > 0.0 && near_cutoff < cutoff;
+  const double n2 = with_near ? near_cutoff * near_cutoff : 0.0;
   offsets_.resize(n + 1);
   counts_.resize(n);
+  near_offsets_.resize(with_near ? n + 1 : 0);
 
   // Visit the 3x3 block of cells around particle i; each row of three cells is one contiguous
-  // range of sorted_, so the candidates come in ascending cell order (deterministic).
+  // range of sorted_, so the candidates come in ascending cell order (deterministic). f(j, r2).
   auto for_each_candidate = [&](std::size_t i, auto&& f) {
     const long c = cell_of_[i];
     const long cx = c % ncx_, cz = c / ncx_;
@@ -59,49 +62,43 @@ void NeighborList::build(std::span<const Vec2> pos, double cutoff, double near_c
       const std::uint32_t b = cell_start_[x0 + z * ncx_], e = cell_start_[x1 + z * ncx_ + 1];
       for (std::uint32_t k = b; k < e; ++k) {
         const std::uint32_t j = sorted_[k];
-        if (j != i && norm2(pos[j] - pos[i]) < c2) f(j);
+        if (j == i) continue;
+        const double r2 = norm2(pos[j] - pos[i]);
+        if (r2 < c2) f(j, r2);
       }
     }
   };
 
+  // Pass 1: the lengths of both lists, in one visit; pass 2: their entries. The near list is the
+  // full one's subsequence within near_cutoff, in the same order.
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t cnt = 0;
-    for_each_candidate(i, [&](std::uint32_t) { ++cnt; });
+    std::uint32_t cnt = 0, near = 0;
+    for_each_candidate(i, [&](std::uint32_t, double r2) {
+      ++cnt;
+      near += r2 < n2;
+    });
     counts_[i] = cnt;
+    if (with_near) near_offsets_[i + 1] = near;
   }
   offsets_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts_[i];
   indices_.resize(offsets_[n]);
+  if (with_near) {
+    near_offsets_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) near_offsets_[i + 1] += near_offsets_[i];
+    near_indices_.resize(near_offsets_[n]);
+  }
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = offsets_[i];
-    for_each_candidate(i, [&](std::uint32_t j) { indices_[k++] = j; });
+    std::uint32_t m = with_near ? near_offsets_[i] : 0;
+    for_each_candidate(i, [&](std::uint32_t j, double r2) {
+      indices_[k++] = j;
+      if (r2 < n2) near_indices_[m++] = j;
+    });
   }
-  near_cutoff_ = 0.0;
-  if (near_cutoff > 0.0 && near_cutoff < cutoff) build_near(pos, near_cutoff);
-}
-
-void NeighborList::build_near(std::span<const Vec2> pos, double near_cutoff) {
-  const std::size_t n = pos.size();
-  const double c2 = near_cutoff * near_cutoff;
-  near_offsets_.resize(n + 1);
-#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t cnt = 0;
-    for (std::uint32_t j : of(i)) cnt += norm2(pos[j] - pos[i]) < c2;
-    counts_[i] = cnt;
-  }
-  near_offsets_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) near_offsets_[i + 1] = near_offsets_[i] + counts_[i];
-  near_indices_.resize(near_offsets_[n]);
-#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t k = near_offsets_[i];
-    for (std::uint32_t j : of(i))
-      if (norm2(pos[j] - pos[i]) < c2) near_indices_[k++] = j;
-  }
-  near_cutoff_ = near_cutoff;
+  near_cutoff_ = with_near ? near_cutoff : 0.0;
 }
 
 }  // namespace hywave

@@ -53,7 +53,6 @@ class NeighborList {
 
  private:
   void bin(std::span<const Vec2> pos, double cutoff);
-  void build_near(std::span<const Vec2> pos, double near_cutoff);
 
   double cutoff_ = 0.0;
   Vec2 origin_;
