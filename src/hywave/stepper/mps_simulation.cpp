@@ -335,7 +335,8 @@ void MpsSimulation::load_state(io::CheckpointReader& r) {
     r.fail("checkpoint and case differ in whether the run is hybrid");
   if (interface_) interface_->load_state(r);
   solver_->load_state(r);
-  if (!rebuild_) neighbors_.build(built_at_, cutoff_, near_cutoff_);  // the list the next step would use
+  // The lists the next step would use.
+  if (!rebuild_) neighbors_.build(built_at_, cutoff_, near_cutoff_);
 }
 
 std::size_t MpsSimulation::remove_lost_particles() {

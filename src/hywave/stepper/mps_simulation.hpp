@@ -108,9 +108,9 @@ class MpsSimulation {
   bool settling_ = false;  ///< inside settle(): solids and interface held, clock stopped
   long steps_ = 0;
   double last_dt_ = 0.0;
-  double cutoff_ = 0.0;  // neighbour-list radius: largest influence radius plus a skin [m]
+  double cutoff_ = 0.0;       // neighbour-list radius: largest influence radius plus a skin [m]
   double near_cutoff_ = 0.0;  // near list: smallest influence radius plus the skin [m]
-  double skin_ = 0.0;    // [m]
+  double skin_ = 0.0;         // [m]
   bool rebuild_ = true;
   std::size_t lost_total_ = 0;
   std::string first_loss_;
