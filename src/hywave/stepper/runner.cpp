@@ -559,8 +559,11 @@ double closing_step(double dt, double left) {
   left = std::max(left, 1e-12);
   // a remainder within rounding of one step is that step (t_end a multiple of dt)
   if (left <= dt * (1.0 + 1e-6)) return left;
-  if (left < 2.0 * dt) return 0.5 * left;
-  return dt;
+  const double steps = left / dt;
+  const double whole = std::round(steps);
+  if (std::abs(steps - whole) <= 1e-6 * whole) return dt;  // a multiple of dt, up to rounding
+  if (steps > kClosingSteps) return dt;
+  return left / std::ceil(steps);  // the rest in equal steps, each at least (1 - 1/20) dt
 }
 
 CaseEstimate estimate_case(const Case& c) {

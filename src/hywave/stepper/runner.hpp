@@ -76,11 +76,18 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
 /// at the same thread count: the checkpoint holds all state that outlives a step.
 RunResult run_case(const Case& c, const RunOptions& options);
 
+/// Steps over which closing_step spreads the remainder.
+inline constexpr double kClosingSteps = 20.0;
+
 /// The step to take with `left` seconds to the end time and `dt` the step the stability limits
-/// allow: dt while two or more steps remain, then the remainder split evenly over the last two,
-/// so that the run closes on its end time without a sliver of a step. (A projection method's
-/// pressure scales as 1/dt: a last step of 1e-5 s put 181 kPa into the final frame of a 10 s
-/// channel run whose dt_max did not divide its end time.)
+/// allow: dt until at most kClosingSteps steps remain, then the remainder in equal steps (the
+/// fewest of at most dt), so that the run closes on its end time without a sliver of a step and
+/// no step is more than 5 % shorter than the one before it; dt itself when the end time is a
+/// multiple of it. A projection method's pressure depends on the step: its velocity term scales
+/// as 1/dt and the mixed source's number-density term as 1/dt^2, so a short last step shows in
+/// the final frame (a last step of 1e-5 s put 181 kPa into the final frame of a 10 s channel run
+/// whose dt_max did not divide its end time; a last step of 0.58 ms after steps of 1.5 ms put
+/// 2.3 kPa into the last frame of a pure-MPS channel at l0 = 0.005 m, against 40 Pa before).
 double closing_step(double dt, double left);
 
 /// Warnings about a case that do not stop it (hywave check prints them, run_case puts them into
