@@ -15,6 +15,9 @@ time:
   dt_max: 5.0e-4
   output_interval: 0.1
   probe_interval: 0.01
+# Relative residual 1e-6 instead of the default 1e-8: 7.85 instead of 10.69 CG iterations a step,
+# the front position the same to 1e-6 m (docs/case-format.md, pressure.tolerance).
+pressure: {tolerance: 1.0e-6}
 geometry:
   fluid:
     - rectangle: {x: [0.0, 1.0], z: [0.0, 2.0]}

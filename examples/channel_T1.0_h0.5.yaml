@@ -11,6 +11,9 @@ name: channel_T1.0_h0.5
 description: Plunger-generated regular waves, T = 1.0 s, h = 0.5 m, hybrid with d = 0.15 m
 spacing: 0.01
 mps: {pressure_gradient: corrected_minimum}   # best wave propagation, see docs/case-format.md
+# Relative residual 1e-6 instead of the default 1e-8: a quarter fewer GMRES iterations, the wave's
+# length and height the same within the run-to-run scatter (docs/case-format.md, pressure.tolerance).
+pressure: {tolerance: 1.0e-6}
 time:
   end: 10.0
   # 1 ms. With 1.5 ms the l0 = 0.01 m channel ran its 20 s, but at l0 = 0.005 m fluid slipped

@@ -189,10 +189,12 @@ TEST(Instability, EscapingParticlesFailTheRunWithWhereAndWhen) {
 }
 
 TEST(TimeStep, PressureLimitsTheAdaptiveStepOfADeepColumn) {
-  // 1.5 m of still water at l0 = 0.03 m with a generous dt_max (and cfl 1): once the pressure has built up
-  // (rho g h = 14.7 kPa at the bottom), dt = pressure_cfl l0 / sqrt(p_max / rho), a few ms at
-  // pressure_cfl = 0.5, under dt_max = 10 ms; with the limit off (0) the step after the first is
-  // dt_max's 10 ms.
+  // 1.5 m of still water at l0 = 0.03 m with a generous dt_max (and cfl 1): once the pressure has
+  // built up (rho g h = 14.7 kPa at the bottom), dt = pressure_cfl l0 / sqrt(p_max / rho), a few
+  // ms, under dt_max = 10 ms; with the limit off (0) the step after the first is dt_max's 10 ms.
+  // This column is on the edge at the default pressure_cfl 0.5: it lost particles through its
+  // bottom corners at t = 0.064 s (step 20-30) with either PPE tolerance, 1e-6 or 1e-8, while
+  // 0.35 and 0.25 ran 1 s cleanly; so the test runs 0.35, for 60 steps.
   const std::string text =
       "spacing: 0.03\n"
       "time: {end: 1.0, dt_max: 1.0e-2, cfl: 1.0, pressure_cfl: PCFL}\n"
@@ -213,10 +215,10 @@ TEST(TimeStep, PressureLimitsTheAdaptiveStepOfADeepColumn) {
   };
   const double rho = 1000.0, l0 = 0.03, rho_g_h = rho * 9.81 * 1.5;
 
-  const auto limited = run(0.5, 30);
+  const auto limited = run(0.35, 60);
   const double p = p_max(*limited);
   ASSERT_GT(p, 0.3 * rho_g_h);
-  const double limit = 0.5 * l0 / std::sqrt(p / rho);
+  const double limit = 0.35 * l0 / std::sqrt(p / rho);
   ASSERT_LT(limit, 0.5e-2);  // binding: dt_max asks for more
   EXPECT_LE(limited->next_dt(), limit * (1.0 + 1e-12));
   EXPECT_GT(limited->next_dt(), 0.5 * limit);
