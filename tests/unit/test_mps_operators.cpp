@@ -98,7 +98,7 @@ TEST(MpsOperators, BlockedVisitOverTheNearListEqualsAPlainLoopBitForBit) {
     for (int i = 0; i < 40; ++i) pos.push_back({i * l0 + jitter(), j * l0 + jitter()});
   const double skin = 0.5 * l0;
   NeighborList nl;
-  nl.build(pos, ref.re_lap + skin, ref.re_n + skin);
+  nl.build(pos, ref.re_lap + skin, ref.re_n + skin, skin);
   ASSERT_GT(nl.near_cutoff(), 0.0);
   std::vector<double> f(pos.size());
   for (std::size_t j = 0; j < pos.size(); ++j) f[j] = std::sin(3.0 * pos[j].x) + pos[j].z * pos[j].z;

@@ -83,6 +83,8 @@ TEST(NeighborList, NearListIsTheOrderedSubsequenceWithinItsCutoff) {
   NeighborList nl;
   nl.build(p, cutoff, near);
   EXPECT_EQ(nl.near_cutoff(), near);
+  NeighborList skinned;
+  skinned.build(p, cutoff, near, 0.01);
   const auto ref = brute_force(p, near);
   std::size_t total = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -98,6 +100,9 @@ TEST(NeighborList, NearListIsTheOrderedSubsequenceWithinItsCutoff) {
     // A radius beyond the near cutoff gets the full list.
     ASSERT_EQ(nl.within(i, 0.06).data(), nl.of(i).data());
     ASSERT_EQ(nl.within(i, 0.06).size(), nl.of(i).size());
+    // With a skin the near list serves only radii that leave room for it (up to near - skin).
+    ASSERT_EQ(skinned.within(i, 0.039).size(), got.size());
+    ASSERT_EQ(skinned.within(i, near).data(), skinned.of(i).data());
   }
   EXPECT_GT(total, 5000u);
   // Without a near cutoff within() is the full list.

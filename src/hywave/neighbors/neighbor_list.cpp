@@ -42,8 +42,10 @@ void NeighborList::compute_cell_order(std::span<const Vec2> pos, double cutoff) 
   order_ = sorted_;
 }
 
-void NeighborList::build(std::span<const Vec2> pos, double cutoff, double near_cutoff) {
+void NeighborList::build(std::span<const Vec2> pos, double cutoff, double near_cutoff,
+                         double skin) {
   bin(pos, cutoff);
+  skin_ = skin;
   const std::size_t n = pos.size();
   const double c2 = cutoff * cutoff;
   const bool with_near = near_cutoff > 0.0 && near_cutoff < cutoff;

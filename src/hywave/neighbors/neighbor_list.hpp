@@ -31,18 +31,22 @@ class NeighborList {
 
   /// Build the lists for positions already in cell order (as left by compute_cell_order + permute).
   /// Works for any order, only slower. With 0 < near_cutoff < cutoff the near list is built too.
-  void build(std::span<const Vec2> pos, double cutoff, double near_cutoff = 0.0);
+  /// `skin`: how far apart two particles may come closer after the build while the lists are
+  /// still used (both cutoffs include it); within() hands the near list out only for radii it
+  /// then still covers.
+  void build(std::span<const Vec2> pos, double cutoff, double near_cutoff = 0.0,
+             double skin = 0.0);
 
   /// Every particle closer than cutoff() to particle i (at the positions of the build).
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
   }
-  /// The smallest list that holds every neighbour closer than `radius` at the build: the near
-  /// list when radius <= near_cutoff(), else the full one. Callers that sum over neighbours
-  /// within `radius` still test the distance themselves (particles move after the build; the
-  /// skin in both cutoffs covers that).
+  /// The smallest list that holds every neighbour closer than `radius`, now or after the
+  /// particles have moved by up to the skin: the near list when radius + skin <= near_cutoff(),
+  /// else the full one. Callers that sum over neighbours within `radius` still test the distance
+  /// themselves.
   std::span<const std::uint32_t> within(std::size_t i, double radius) const {
-    if (radius <= near_cutoff_)
+    if (radius + skin_ <= near_cutoff_)
       return {near_indices_.data() + near_offsets_[i], near_indices_.data() + near_offsets_[i + 1]};
     return of(i);
   }
@@ -50,6 +54,7 @@ class NeighborList {
   std::size_t total_pairs() const { return indices_.size(); }
   double cutoff() const { return cutoff_; }
   double near_cutoff() const { return near_cutoff_; }  ///< 0 when there is no near list
+  double skin() const { return skin_; }
 
  private:
   void bin(std::span<const Vec2> pos, double cutoff);
@@ -65,6 +70,7 @@ class NeighborList {
   std::vector<std::uint32_t> counts_;
   std::vector<std::uint32_t> indices_;
   double near_cutoff_ = 0.0;
+  double skin_ = 0.0;
   std::vector<std::uint32_t> near_offsets_;
   std::vector<std::uint32_t> near_indices_;
 };

@@ -102,7 +102,7 @@ void MpsSimulation::refresh_neighbors() {
   ScopedTimer t(times_.neighbors);
   neighbors_.compute_cell_order(particles_.position, cutoff_);
   particles_.permute(neighbors_.order());
-  neighbors_.build(particles_.position, cutoff_, near_cutoff_);
+  neighbors_.build(particles_.position, cutoff_, near_cutoff_, skin_);
   built_at_ = particles_.position;
   rebuild_ = false;
 }
@@ -336,7 +336,7 @@ void MpsSimulation::load_state(io::CheckpointReader& r) {
   if (interface_) interface_->load_state(r);
   solver_->load_state(r);
   // The lists the next step would use.
-  if (!rebuild_) neighbors_.build(built_at_, cutoff_, near_cutoff_);
+  if (!rebuild_) neighbors_.build(built_at_, cutoff_, near_cutoff_, skin_);
 }
 
 std::size_t MpsSimulation::remove_lost_particles() {
