@@ -138,6 +138,25 @@ def load_average():
     return float(parts[0]) if parts else float("nan")
 
 
+QUIET_LOAD = 0.5  # 1-min load average above which the report says other processes were running
+
+
+def wait_for_quiet(max_wait_s=180.0):
+    """Waits (at most max_wait_s) for the 1-min load average to fall to QUIET_LOAD: it decays with
+    a 1-min time constant, so a build that has just ended leaves it near 2 for a while on 2 cores
+    although nothing runs any more. Returns the load average it starts at."""
+    waited = 0.0
+    load = load_average()
+    while load > QUIET_LOAD and waited < max_wait_s:
+        if waited == 0.0:
+            print(f"bench.py: load average {load:.2f}; waiting up to {max_wait_s:.0f} s for it to "
+                  f"fall to {QUIET_LOAD}", file=sys.stderr)
+        time.sleep(5.0)
+        waited += 5.0
+        load = load_average()
+    return load
+
+
 def git_revision():
     try:
         return subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty", "--abbrev=12"],
@@ -705,7 +724,7 @@ def write_report(bench, info, results, path):
         f"- build: {build['type']}, {build['compiler']}; git {info['git']}",
         f"- load average (1 min) before / after: {info['load_before']:.2f} / {info['load_after']:.2f}",
     ]
-    if info["load_before"] > 0.5 or info["load_after"] > 0.5 + max(bench.threads):
+    if info["load_before"] > QUIET_LOAD or info["load_after"] > QUIET_LOAD + max(bench.threads):
         lines.append("- **Other processes were running on this machine**: the timings below are "
                      "slowed by them and are not representative.")
     if build["type"] != "Release":
@@ -822,11 +841,12 @@ def main(argv=None):
         if not os.access(exe, os.X_OK):
             print(f"bench.py: {exe} not found; build with -DHYWAVE_BUILD_BENCH=ON (make bench)", file=sys.stderr)
             return 2
+    load_before = wait_for_quiet()
     start = time.perf_counter()
     info = {"command": shlex.join(["scripts/bench.py"] + (argv if argv is not None else sys.argv[1:])),
             "date": datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
             "machine": machine_info(), "build": build_info(bench.build), "git": git_revision(),
-            "load_before": load_average()}
+            "load_before": load_before}
     results = {"micro": bench.micro_benchmarks(), "dambreak": bench.dambreak(), "sweep": bench.sweep(),
                "profile": bench.profile()}
     if args.channel or args.channel_hybrid:
