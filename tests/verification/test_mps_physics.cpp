@@ -215,10 +215,11 @@ TEST(TimeStep, PressureLimitsTheAdaptiveStepOfADeepColumn) {
   };
   const double rho = 1000.0, l0 = 0.03, rho_g_h = rho * 9.81 * 1.5;
 
-  const auto limited = run(0.35, 60);
+  const double pressure_cfl = 0.35;
+  const auto limited = run(pressure_cfl, 60);
   const double p = p_max(*limited);
   ASSERT_GT(p, 0.3 * rho_g_h);
-  const double limit = 0.35 * l0 / std::sqrt(p / rho);
+  const double limit = pressure_cfl * l0 / std::sqrt(p / rho);
   ASSERT_LT(limit, 0.5e-2);  // binding: dt_max asks for more
   EXPECT_LE(limited->next_dt(), limit * (1.0 + 1e-12));
   EXPECT_GT(limited->next_dt(), 0.5 * limit);

@@ -54,7 +54,6 @@ class NeighborList {
   std::size_t total_pairs() const { return indices_.size(); }
   double cutoff() const { return cutoff_; }
   double near_cutoff() const { return near_cutoff_; }  ///< 0 when there is no near list
-  double skin() const { return skin_; }
 
  private:
   void bin(std::span<const Vec2> pos, double cutoff);

@@ -556,13 +556,13 @@ RunResult run_case(const Case& c, const RunOptions& options) {
 }
 
 double closing_step(double dt, double left) {
+  constexpr double kClosingSteps = 20.0;  // steps over which the remainder is spread
   left = std::max(left, 1e-12);
   // a remainder within rounding of one step is that step (t_end a multiple of dt)
   if (left <= dt * (1.0 + 1e-6)) return left;
   const double steps = left / dt;
-  const double whole = std::round(steps);
-  if (std::abs(steps - whole) <= 1e-6 * whole) return dt;  // a multiple of dt, up to rounding
-  if (steps > kClosingSteps) return dt;
+  const double whole = std::round(steps);  // a multiple of dt, up to rounding: steps of dt
+  if (steps > kClosingSteps || std::abs(steps - whole) <= 1e-6 * whole) return dt;
   return left / std::ceil(steps);  // the rest in equal steps, each at least (1 - 1/20) dt
 }
 

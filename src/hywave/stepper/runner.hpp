@@ -76,11 +76,8 @@ void check_output_folder(const Case& c, const std::filesystem::path& outdir, boo
 /// at the same thread count: the checkpoint holds all state that outlives a step.
 RunResult run_case(const Case& c, const RunOptions& options);
 
-/// Steps over which closing_step spreads the remainder.
-inline constexpr double kClosingSteps = 20.0;
-
 /// The step to take with `left` seconds to the end time and `dt` the step the stability limits
-/// allow: dt until at most kClosingSteps steps remain, then the remainder in equal steps (the
+/// allow: dt until at most 20 steps remain, then the remainder in equal steps (the
 /// fewest of at most dt), so that the run closes on its end time without a sliver of a step and
 /// no step is more than 5 % shorter than the one before it; dt itself when the end time is a
 /// multiple of it. A projection method's pressure depends on the step: its velocity term scales
