@@ -96,8 +96,11 @@ TEST(Lattice, HybridChannelHasAnInterfaceRowAndAWedge) {
       "channel.yaml");
   const ParticleSet s = geometry::generate_particles(c);
   std::size_t interface_row = 0, interface_dummies = 0, wedge = 0, fluid = 0;
+  double left_low = 0.0, right_low = 0.0;  // lowest fixed particle behind each end wall
   for (std::size_t i = 0; i < s.size(); ++i) {
     const Vec2 r = s.position[i];
+    if (s.group[i] == geometry::kFixed && r.x < 0.0) left_low = std::min(left_low, r.z);
+    if (s.group[i] == geometry::kFixed && r.x > 2.0) right_low = std::min(right_low, r.z);
     if (s.group[i] == geometry::kInterfaceGroup) {
       EXPECT_TRUE(r.x > 0.0 && r.x < 2.0 && r.z < -0.15);
       if (s.kind[i] == Kind::Wall) {
@@ -115,6 +118,11 @@ TEST(Lattice, HybridChannelHasAnInterfaceRowAndAWedge) {
       EXPECT_FALSE(r.x < 0.3 && r.z > -0.08 + 0.6 * r.x + 1e-9) << r.x << " " << r.z;
     }
   }
+  // The end walls reach below the row's dummies (5 layers, down to z = -0.2) by half the
+  // interface depth, so that the row can sink at a wall without opening a gap round the wall's
+  // lower end (lattice.cpp, hybrid_end_wall_low): their lowest lattice row is z = -0.275.
+  EXPECT_NEAR(left_low, -0.275, 1e-9);
+  EXPECT_NEAR(right_low, -0.275, 1e-9);
   EXPECT_EQ(interface_row, 200u);  // one per spacing along the 2 m interface
   EXPECT_EQ(interface_dummies, 200u * 4u);  // the remaining layers below it
   EXPECT_GT(wedge, 30u);

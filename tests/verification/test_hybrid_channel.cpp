@@ -352,9 +352,13 @@ TEST(HybridChannel, ConservedRelaxationMovesNoWaterThroughTheInterface) {
 // channel's standing part that made fluid slip through the row there past t = 15 s. Measured
 // (l0 = 0.01 m, the largest RMS second difference of the row's heights, every 0.1 s): linear
 // kinematics 1.60 mm up to 5 s, then fluid lost through the row from t = 5.2 s (the run stops
-// at 1 % lost at 5.5 s); nonlinear 0.94 mm up to 5.6 s, nothing lost. (Past about 10 s this
-// steep wave, H/L = 0.06, breaks the nonlinear run too: the row next to the end walls drifts
-// down 3-4 cm and fluid slips past the wall's corner, a different failure.)
+// at 1 % lost at 5.5 s); nonlinear 0.94 mm up to 5.6 s, nothing lost. Until the end walls
+// reached half the interface depth below the row's dummies (lattice.cpp, hybrid_end_wall_low),
+// the row next to a wall sank past the wall's lower end (49 mm at 1.9 s in one run) and fluid
+// escaped round it in about half of the runs with dt_max perturbed by 1-2 %; with the deeper walls
+// 4 of 4 such runs kept every particle. (Past about 8 s this steep wave, H/L = 0.06, still breaks
+// the nonlinear run: the row's last particle at a wall rises 27 mm above its neighbour and fluid
+// slips between them, at t = 8.7 s in the run measured.)
 TEST(HybridChannel, RowStaysSmoothUnderAStrongStandingWave) {
   const Sloshing r = run_sloshing(5.6, "", 0.03);
   std::printf("row roughness (largest RMS second difference): %.3f mm\n", 1e3 * r.row_roughness);

@@ -22,6 +22,19 @@ int default_wall_layers(double re_number_density, double re_laplacian) {
 
 namespace {
 
+/// Lowest point of the end walls (and of a flap's fixed part below its hinge) in a hybrid
+/// channel. The interface row moves with the lower region's flow, and its dummies with it; where
+/// it meets an end wall it must slide along the wall, or the fluid above escapes round the
+/// wall's lower end and out of the domain. The row's excursion is the wave's vertical motion at
+/// depth d plus the slow drift the relaxation pulls back, which on a steep standing wave (mode 2,
+/// a = 30 mm, 1 m tank, d = 0.15 m) took the row at the walls 40 mm and more below its rest
+/// level, past walls that ended band = 5 l0 below it (0.05 m at l0 = 0.01, and only 0.025 m at
+/// 0.005). The walls therefore reach half the interface depth further down, whatever the
+/// spacing: a few hundred wall particles away from the fluid.
+double hybrid_end_wall_low(const Case& c, double band) {
+  return -c.interface.depth - band - 0.5 * c.interface.depth;
+}
+
 struct LatticeIndex {
   long i, j;
   bool operator<(const LatticeIndex& o) const { return j != o.j ? j < o.j : i < o.i; }
@@ -111,7 +124,7 @@ std::vector<SolidOutline> solid_outlines(const Case& c) {
     if (c.hybrid) {
       // End walls reach below the interface row and its dummies; the interface row is a wall
       // of its own group with its solid side below z = -d.
-      const double low = -c.interface.depth - band;
+      const double low = hybrid_end_wall_low(c, band);
       w.solid_side = "right";  // walking down the left wall, the solid (x < 0) is on the right
       w.points = {{0.0, top}, {0.0, low}};
       out.push_back({w, kFixed});
@@ -147,7 +160,7 @@ std::vector<SolidOutline> solid_outlines(const Case& c) {
                                              : 0.0;
     const double behind = -(travel + band + c.spacing);
     if (c.hybrid) {
-      const double low = -c.interface.depth - band;
+      const double low = hybrid_end_wall_low(c, band);
       if (l < floor) {
         w.points = {{0.0, -l}, {0.0, low}};
         out.push_back({w, kFixed});

@@ -1,5 +1,6 @@
 #include "hywave/pressure/csr_matrix.hpp"
 
+#include "hywave/pressure/row_dot.hpp"
 #include "hywave/util/parallel.hpp"
 
 namespace hywave::pressure {
@@ -7,9 +8,7 @@ namespace hywave::pressure {
 void CsrMatrix::multiply(std::span<const double> x, std::span<double> y) const {
 #pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
   for (std::size_t r = 0; r < rows; ++r) {
-    double s = 0.0;
-    for (std::uint32_t k = row_start[r]; k < row_start[r + 1]; ++k) s += val[k] * x[col[k]];
-    y[r] = s;
+    y[r] = row_dot(val.data(), col.data(), x.data(), row_start[r], row_start[r + 1]);
   }
 }
 

@@ -1,11 +1,14 @@
 #include "hywave/pressure/multigrid_cycle.hpp"
 
 #include <omp.h>
+#include <cstdio>
+#include <cstdlib>
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "hywave/pressure/row_dot.hpp"
 #include "hywave/util/parallel.hpp"
 
 namespace hywave::pressure {
@@ -19,6 +22,16 @@ constexpr std::size_t kMinRowsPerThread = 2000;
 int threads_for(std::size_t n) {
   const int t = omp_get_max_threads();
   return n >= kMinRowsPerThread * std::size_t(std::max(t, 1)) ? t : 1;
+}
+
+/// The same for a product, whose cost is its stored entries, not its rows: the restriction to
+/// the first coarse level has a tenth of the fine rows (aggressive coarsening) but as many
+/// entries as the interpolation. kMinRowsPerThread rows of a PPE matrix hold about this many.
+constexpr std::size_t kMinEntriesPerThread = 30 * kMinRowsPerThread;
+
+int threads_for_entries(std::size_t nnz) {
+  const int t = omp_get_max_threads();
+  return nnz >= kMinEntriesPerThread * std::size_t(std::max(t, 1)) ? t : 1;
 }
 
 /// Row blocks of the hybrid sweeps for nt threads: block t is [blocks[t], blocks[t + 1]), cut so
@@ -59,19 +72,21 @@ void forward_sweep_and_residual(const SweepMatrix& m, const std::vector<double>&
         x[i] = 0.0;
         continue;
       }
-      double s = b[i];
-      for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k) {
-        const std::size_t j = a.col[k];
-        if (j >= lo) s -= a.val[k] * x[j];  // other blocks are still at the zero guess
+      double s;
+      if (min_lower[i] >= lo) {
+        s = b[i] - row_dot(a.val.data(), a.col.data(), x.data(), a.row_start[i], mid[i]);
+      } else {  // reaches into an earlier block, which is still at the zero guess
+        s = b[i];
+        for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k)
+          if (a.col[k] >= lo) s -= a.val[k] * x[a.col[k]];
       }
       x[i] = s * inv_d[i];
     }
 #pragma omp barrier
     for (std::size_t i = lo; i < hi; ++i) {
-      double s = 0.0;
-      for (std::uint32_t k = mid[i]; k < a.row_start[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
+      double s = row_dot(a.val.data(), a.col.data(), x.data(), mid[i], a.row_start[i + 1]);
       if (inv_d[i] == 0.0) {  // the sweep left this row alone: its whole residual
-        for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k) s += a.val[k] * x[a.col[k]];
+        s += row_dot(a.val.data(), a.col.data(), x.data(), a.row_start[i], mid[i]);
         r[i] = b[i] - s;
         continue;
       }
@@ -89,7 +104,7 @@ void forward_sweep_and_residual(const SweepMatrix& m, const std::vector<double>&
 void backward_sweep(const SweepMatrix& m, const std::vector<double>& b,
                     const std::vector<double>& old, std::vector<double>& x) {
   const CsrMatrixF& a = m.a;
-  const auto& mid = m.mid;
+  const auto &mid = m.mid, &max_upper = m.max_upper;
   const auto& inv_d = m.inv_d;
   const auto& blocks = m.blocks;
   const int nt = int(blocks.size()) - 1;
@@ -102,11 +117,14 @@ void backward_sweep(const SweepMatrix& m, const std::vector<double>& b,
         x[i] = old[i];
         continue;
       }
-      double s = b[i];
-      for (std::uint32_t k = a.row_start[i]; k < mid[i]; ++k) s -= a.val[k] * old[a.col[k]];
-      for (std::uint32_t k = mid[i]; k < a.row_start[i + 1]; ++k) {
-        const std::size_t j = a.col[k];
-        s -= a.val[k] * (j < hi ? x[j] : old[j]);
+      double s = b[i] - row_dot(a.val.data(), a.col.data(), old.data(), a.row_start[i], mid[i]);
+      if (max_upper[i] < hi) {
+        s -= row_dot(a.val.data(), a.col.data(), x.data(), mid[i], a.row_start[i + 1]);
+      } else {  // reaches into a later block, which keeps x0
+        for (std::uint32_t k = mid[i]; k < a.row_start[i + 1]; ++k) {
+          const std::size_t j = a.col[k];
+          s -= a.val[k] * (j < hi ? x[j] : old[j]);
+        }
       }
       x[i] = s * inv_d[i];
     }
@@ -117,11 +135,9 @@ void backward_sweep(const SweepMatrix& m, const std::vector<double>& b,
 template <class M>
 void multiply(const M& a, const std::vector<double>& x, double* y) {
   const std::size_t n = a.rows;
-#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
+#pragma omp parallel for num_threads(threads_for_entries(a.row_start[n])) schedule(static)
   for (std::size_t r = 0; r < n; ++r) {
-    double s = 0.0;
-    for (std::uint32_t k = a.row_start[r]; k < a.row_start[r + 1]; ++k) s += a.val[k] * x[a.col[k]];
-    y[r] = s;
+    y[r] = row_dot(a.val.data(), a.col.data(), x.data(), a.row_start[r], a.row_start[r + 1]);
   }
 }
 
@@ -148,10 +164,11 @@ void fill_rows(CsrMatrixF& f, std::size_t rows, Count count, Fill fill) {
 /// Threaded: a reused hierarchy's finest level is made by it every time step.
 void split_to_single(const CsrMatrix& a, SweepMatrix& m) {
   CsrMatrixF& f = m.a;
-  auto &mid = m.mid, &min_lower = m.min_lower;
+  auto &mid = m.mid, &min_lower = m.min_lower, &max_upper = m.max_upper;
   auto& inv_d = m.inv_d;
   mid.resize(a.rows);
   min_lower.resize(a.rows);
+  max_upper.resize(a.rows);
   inv_d.resize(a.rows);
   fill_rows(
       f, a.rows,
@@ -162,7 +179,7 @@ void split_to_single(const CsrMatrix& a, SweepMatrix& m) {
       },
       [&](std::size_t i, std::uint32_t d) {
         double inv = 0.0;
-        std::uint32_t lowest = std::uint32_t(i);
+        std::uint32_t lowest = std::uint32_t(i), highest = std::uint32_t(i);
         for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k)
           if (a.col[k] < i) {
             f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
@@ -171,10 +188,14 @@ void split_to_single(const CsrMatrix& a, SweepMatrix& m) {
         mid[i] = d;
         min_lower[i] = lowest;
         for (std::uint32_t k = a.row_start[i]; k < a.row_start[i + 1]; ++k) {
-          if (a.col[k] > i) f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+          if (a.col[k] > i) {
+            f.col[d] = a.col[k], f.val[d++] = float(a.val[k]);
+            highest = std::max(highest, a.col[k]);
+          }
           if (a.col[k] == i && float(a.val[k]) != 0.0f) inv = 1.0 / double(float(a.val[k]));
         }
         inv_d[i] = inv;
+        max_upper[i] = highest;
       });
   balanced_blocks(f.row_start, f.rows, threads_for(f.rows), m.blocks);
 }
@@ -347,10 +368,8 @@ void VCycle::cycle(std::size_t l) {
   // Coarse-grid correction into t (the backward sweep's starting point).
 #pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double s = v.x[i];
-    for (std::uint32_t k = v.p.row_start[i]; k < v.p.row_start[i + 1]; ++k)
-      s += v.p.val[k] * c.x[v.p.col[k]];
-    v.t[i] = s;
+    v.t[i] = v.x[i] + row_dot(v.p.val.data(), v.p.col.data(), c.x.data(), v.p.row_start[i],
+                              v.p.row_start[i + 1]);
   }
   backward_sweep(v.a, v.b, v.t, v.x);
 }

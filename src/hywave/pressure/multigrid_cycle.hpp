@@ -51,6 +51,9 @@ struct SweepMatrix {
   /// the forward sweep's residual reads a row's lower entries again only where they reach into
   /// an earlier thread's block.
   std::vector<std::uint32_t> min_lower;
+  /// Largest column of each row's strictly upper entries (the row itself where it has none): the
+  /// backward sweep reads a later block's starting values only where a row reaches into it.
+  std::vector<std::uint32_t> max_upper;
   /// The hybrid sweeps' row blocks, one per thread (multigrid_cycle.cpp, balanced_blocks).
   std::vector<std::size_t> blocks;
   std::vector<double> inv_d;  ///< 1 / diag(A), 0 where the diagonal is zero
