@@ -11,6 +11,7 @@
 #include "hywave/pressure/linear_operator.hpp"
 #include "hywave/pressure/multigrid_cycle.hpp"
 #include "hywave/pressure/preconditioner.hpp"
+#include "hywave/pressure/row_dot.hpp"
 #include "hywave/pressure/solver.hpp"
 
 using namespace hywave;
@@ -147,6 +148,36 @@ class ThreadCount {
 };
 
 }  // namespace
+
+// pressure::row_dot (the sweeps' and products' row sum in four partial sums) is the row's inner
+// product for every length and offset, the tails after the last full group of four included,
+// and reads nothing outside [k0, k1).
+TEST(MultigridCycle, RowDotIsTheInnerProductOfAnyRange) {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::size_t n = 40;
+  std::vector<double> x(n), val(n);
+  std::vector<float> valf(n);
+  std::vector<std::uint32_t> col(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = u(gen);
+    val[k] = u(gen);
+    valf[k] = float(val[k]);
+    col[k] = std::uint32_t((7 * k + 3) % n);
+  }
+  for (std::uint32_t k0 = 0; k0 < 6; ++k0)
+    for (std::uint32_t len = 0; len <= 13; ++len) {
+      double ref = 0.0, reff = 0.0;
+      for (std::uint32_t k = k0; k < k0 + len; ++k) {
+        ref += val[k] * x[col[k]];
+        reff += double(valf[k]) * x[col[k]];
+      }
+      EXPECT_NEAR(pressure::row_dot(val.data(), col.data(), x.data(), k0, k0 + len), ref, 1e-14)
+          << k0 << " " << len;
+      EXPECT_NEAR(pressure::row_dot(valf.data(), col.data(), x.data(), k0, k0 + len), reff, 1e-14)
+          << k0 << " " << len;
+    }
+}
 
 TEST(MultigridCycle, TransposeSwapsRowsAndColumns) {
   const CsrMatrix m = from_dense({{1, 0, 2}, {0, 3, 0}});

@@ -1,8 +1,6 @@
 #include "hywave/pressure/multigrid_cycle.hpp"
 
 #include <omp.h>
-#include <cstdio>
-#include <cstdlib>
 
 #include <algorithm>
 #include <stdexcept>
