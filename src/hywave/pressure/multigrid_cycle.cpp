@@ -22,16 +22,6 @@ int threads_for(std::size_t n) {
   return n >= kMinRowsPerThread * std::size_t(std::max(t, 1)) ? t : 1;
 }
 
-/// The same for a product, whose cost is its stored entries, not its rows: the restriction to
-/// the first coarse level has a tenth of the fine rows (aggressive coarsening) but as many
-/// entries as the interpolation. kMinRowsPerThread rows of a PPE matrix hold about this many.
-constexpr std::size_t kMinEntriesPerThread = 30 * kMinRowsPerThread;
-
-int threads_for_entries(std::size_t nnz) {
-  const int t = omp_get_max_threads();
-  return nnz >= kMinEntriesPerThread * std::size_t(std::max(t, 1)) ? t : 1;
-}
-
 /// Row blocks of the hybrid sweeps for nt threads: block t is [blocks[t], blocks[t + 1]), cut so
 /// that each holds about the same number of stored entries (the sweeps stream them; rows at
 /// walls and near the free surface have fewer than interior ones, so equal row counts leave one
@@ -133,7 +123,7 @@ void backward_sweep(const SweepMatrix& m, const std::vector<double>& b,
 template <class M>
 void multiply(const M& a, const std::vector<double>& x, double* y) {
   const std::size_t n = a.rows;
-#pragma omp parallel for num_threads(threads_for_entries(a.row_start[n])) schedule(static)
+#pragma omp parallel for num_threads(threads_for(n)) schedule(static)
   for (std::size_t r = 0; r < n; ++r) {
     y[r] = row_dot(a.val.data(), a.col.data(), x.data(), a.row_start[r], a.row_start[r + 1]);
   }
