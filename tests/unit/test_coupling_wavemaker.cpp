@@ -94,6 +94,50 @@ TEST(InterfaceFilters, ShortWaveDampingActsOnTheSamePhysicalScalesAtEverySpacing
   }
 }
 
+// The short-wave damping is a rate (one full application per kShortWaveReferenceStep), so a wave
+// loses the same share per second of simulated time whatever the step: once per step, it lost
+// six times less over the same time at dt = 3 ms than at 0.5 ms.
+namespace {
+double damped_share_over(double lambda, double l, double dt, double duration) {
+  const int n = static_cast<int>(std::lround(2.0 / l)) + 1;
+  const int mid = n / 2;
+  auto phi =
+      sample(n, [&](int i) { return std::cos(2 * std::numbers::pi * (i - mid) * l / lambda); });
+  std::vector<double> work;
+  const int steps = static_cast<int>(std::lround(duration / dt));
+  for (int k = 0; k < steps; ++k)
+    coupling::damp_short_waves_over(phi, coupling::short_wave_damping_width(l), dt, work);
+  return 1.0 - phi[mid];
+}
+}  // namespace
+
+TEST(InterfaceFilters, ShortWaveDampingIsARatePerSecondNotPerStep) {
+  ASSERT_DOUBLE_EQ(coupling::kShortWaveReferenceStep, 1e-3);
+  // At the reference step it is the single full application, bit for bit.
+  {
+    auto a = sample(201, [](int i) { return std::sin(0.3 * i) + 0.2 * ((i * 7) % 5); });
+    auto b = a;
+    std::vector<double> work;
+    coupling::damp_short_waves(a, 9, work);
+    coupling::damp_short_waves_over(b, 9, 1e-3, work);
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
+  }
+  // Over 6 ms a 10 cm wave loses the same share at every step, to the rate's first order: the
+  // share per reference step is e = sin^4(pi / 10) = 0.0091, and the steps differ by O(e^2).
+  for (double l : {0.01, 0.005}) {
+    const double ref = damped_share_over(0.1, l, 1e-3, 6e-3);
+    ASSERT_GT(ref, 0.04) << l;
+    for (double dt : {0.5e-3, 0.75e-3, 1.5e-3, 2e-3, 3e-3})
+      EXPECT_NEAR(damped_share_over(0.1, l, dt, 6e-3) / ref, 1.0, 0.02) << l << " " << dt;
+  }
+  // A long step is split into applications of strength <= 1, each a contraction: after a 10 ms
+  // step the node-to-node wave is gone and a 5 cm one has not grown or changed sign.
+  EXPECT_NEAR(damped_share_over(0.02, 0.01, 1e-2, 1e-2), 1.0, 1e-12);
+  const double five_cm = damped_share_over(0.05, 0.01, 1e-2, 1e-2);
+  EXPECT_GT(five_cm, 0.0);
+  EXPECT_LT(five_cm, 1.0);
+}
+
 // The steady-flow high-pass of the interface (interface.mean_flow_time): the potential the BEM
 // sees for a rate r(t) integrated with the stepper's dt is (s tau/(1 + s tau))^2 (1/s) r.
 namespace {

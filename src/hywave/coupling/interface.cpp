@@ -97,14 +97,25 @@ int short_wave_damping_width(double spacing) {
 
 // With the 3-point B (spacing 0.01 m and coarser) the response is 1 - sin^4(k l / 2) per
 // application: 1 - 1.6e-7 for a wave of 150 nodes per wavelength, 0.99 at 10 nodes, 0.88 at 5.
-void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work) {
+void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work,
+                      double strength) {
   const std::size_t n = phi.size();
   work.resize(2 * n);
   const std::span<double> d1(work.data(), n), bd(work.data() + n, n);
   binomial(phi, width, bd);
   for (std::size_t i = 0; i < n; ++i) d1[i] = phi[i] - bd[i];  // (I - B) phi
   binomial(d1, width, bd);
-  for (std::size_t i = 0; i < n; ++i) phi[i] -= d1[i] - bd[i];  // phi - (I - B)^2 phi
+  for (std::size_t i = 0; i < n; ++i) phi[i] -= strength * (d1[i] - bd[i]);  // phi - s (I-B)^2 phi
+}
+
+void damp_short_waves_over(std::vector<double>& phi, int width, double dt,
+                           std::vector<double>& work) {
+  // The tolerance keeps a step a rounding above 1 ms (the stepper lands on output times with
+  // such steps) one full application.
+  const double steps = dt / kShortWaveReferenceStep;
+  const int n = std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
+  const double strength = std::min(1.0, steps / n);
+  for (int k = 0; k < n; ++k) damp_short_waves(phi, width, work, strength);
 }
 
 void SteadyFlowHighPass::reset(std::size_t nodes, double tau, double window) {
@@ -432,7 +443,7 @@ void HybridInterface::commit_potential(double dt) {
   // nodal_ still holds this step's rate (the one phi_eigen_ was solved with).
   const std::size_t nn = node_x_.size();
   for (std::size_t k = 0; k < nn; ++k) phi_[k] += dt * high_pass_.rate(k, nodal_[k]);
-  if (damp_) damp_short_waves(phi_, damp_width_, damp_work_);
+  if (damp_) damp_short_waves_over(phi_, damp_width_, dt, damp_work_);
   if (absorber_) absorber_->damp(node_x_, phi_, dt);  // the lower region's part of the beach
   high_pass_.update(nodal_, phi_, dt);
 }

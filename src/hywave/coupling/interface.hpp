@@ -135,10 +135,25 @@ inline constexpr double kShortWaveReferenceSpacing = 0.01;
 /// the damping of a 5 cm feature fell 16-fold from 0.01 to 0.005 m, and at 0.005 m the row of a
 /// steep T = 0.6 s wave over d = 0.1 m grew spikes just past the left end zone and leaked.
 int short_wave_damping_width(double spacing);
-/// One step of the short-wave damping: phi <- phi - (I - B)^2 phi, B the binomial filter of
-/// `width` nodes (mirrored ends). Response 1 - (1 - cos^(width-1)(k l / 2))^2: 0 at the
-/// node-to-node wave, 1 - O((k l)^4) for resolved ones.
-void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work);
+/// One application of the short-wave damping: phi <- phi - s (I - B)^2 phi, B the binomial
+/// filter of `width` nodes (mirrored ends), s = `strength` in (0, 1]. At s = 1 the response is
+/// 1 - (1 - cos^(width-1)(k l / 2))^2: 0 at the node-to-node wave, 1 - O((k l)^4) for resolved
+/// ones.
+void damp_short_waves(std::vector<double>& phi, int width, std::vector<double>& work,
+                      double strength = 1.0);
+/// Time step at which the short-wave damping was designed (the examples' time.dt_max) [s]: one
+/// application of strength 1 per kShortWaveReferenceStep is its rate.
+inline constexpr double kShortWaveReferenceStep = 1.0e-3;
+/// The short-wave damping over a step dt, at the rate of one full application per
+/// kShortWaveReferenceStep: n = ceil(dt / kShortWaveReferenceStep) applications of strength
+/// dt / (n kShortWaveReferenceStep) (so never above 1, where s (I - B)^2 stays a contraction).
+/// At dt = 1 ms it is the single full application the examples were validated with. Applied
+/// once a step whatever the step (before), the damping per second fell as 1/dt: at dt 1.5 ms the
+/// row of the l0 = 0.005 m T = 1 s channel grew bumps mid-tank (x = 1 m) and leaked from
+/// t = 5.1 s; at the rate it ran to 11.4 s (and then failed at the left wall; docs/PERFORMANCE.md
+/// has no run at that step).
+void damp_short_waves_over(std::vector<double>& phi, int width, double dt,
+                           std::vector<double>& work);
 
 /// Depth of the BEM's upper boundary for an interface polyline at depth d: the row's particles,
 /// half a spacing below it (see above) [m].
