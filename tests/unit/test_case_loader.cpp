@@ -133,6 +133,8 @@ TEST(CaseLoader, DefaultsFilledIn) {
   EXPECT_EQ(c.mps.re_number_density, 3.1);
   EXPECT_EQ(c.mps.re_laplacian, 3.1);
   EXPECT_EQ(c.mps.surface_threshold, 0.97);
+  EXPECT_EQ(c.mps.surface_detection, "number_density");
+  EXPECT_EQ(c.mps.surface_neighbor_ratio, 0.85);
   EXPECT_EQ(c.mps.collision_distance, 0.5);
   EXPECT_EQ(c.mps.collision_restitution, 0.2);
   EXPECT_EQ(c.pressure.solver, "auto");
@@ -225,6 +227,10 @@ TEST(CaseLoaderErrors, OutOfRange) {
                {"case.yaml", 2, "spacing", "must be > 0 (got -1)"});
   expect_error(edited("spacing: 0.02", "spacing: 0.02\nmps: {surface_threshold: 1}"),
                {"case.yaml", 3, "mps.surface_threshold", "must be in (0, 1) (got 1)"});
+  expect_error(edited("spacing: 0.02", "spacing: 0.02\nmps: {surface_neighbor_ratio: 0}"),
+               {"case.yaml", 3, "mps.surface_neighbor_ratio", "must be in (0, 1] (got 0)"});
+  expect_error(edited("spacing: 0.02", "spacing: 0.02\nmps: {surface_detection: count}"),
+               {"case.yaml", 3, "mps.surface_detection", "number_density, neighbor_count"});
   expect_error(edited("  end: 2.0", "  end: 2.0\n  dt: 3"),
                {"case.yaml", 5, "time.dt", "must be <= time.end"});
   expect_error(edited("      layers: 3", "      layers: -1"),
@@ -404,6 +410,8 @@ void expect_same(const Case& a, const Case& b) {
   EXPECT_EQ(a.mps.re_number_density, b.mps.re_number_density);
   EXPECT_EQ(a.mps.re_laplacian, b.mps.re_laplacian);
   EXPECT_EQ(a.mps.surface_threshold, b.mps.surface_threshold);
+  EXPECT_EQ(a.mps.surface_detection, b.mps.surface_detection);
+  EXPECT_EQ(a.mps.surface_neighbor_ratio, b.mps.surface_neighbor_ratio);
   EXPECT_EQ(a.mps.collision_distance, b.mps.collision_distance);
   EXPECT_EQ(a.mps.collision_restitution, b.mps.collision_restitution);
   EXPECT_EQ(a.pressure.solver, b.pressure.solver);
@@ -481,7 +489,7 @@ TEST(CaseLoaderKeys, KnownKeys) {
   std::vector<std::string> sorted = keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "duplicates";
-  EXPECT_EQ(keys.size(), 148u);  // update when the schema grows (and document the new key)
+  EXPECT_EQ(keys.size(), 150u);  // update when the schema grows (and document the new key)
 }
 
 TEST(CaseLoaderKeys, EveryKnownKeyIsWrittenByResolvedYaml) {

@@ -77,3 +77,42 @@ TEST(PpeSource, NearSurfaceCompressionOnlyDropsTheDeficitThere) {
   EXPECT_NEAR(source(b, d, "compression"), -excess, 1e-9 * excess);
   EXPECT_NEAR(source(b, d, "both"), -excess, 1e-9 * excess);
 }
+
+// mps.surface_detection = neighbor_count (pressure::keep_full_neighbourhoods_interior): a still
+// block's two flagged top layers stay flagged (17 and 22 of the lattice's 28 neighbours), while an
+// interior particle whose neighbours have spread (n* below beta n0, but all 28 there) is kept an
+// unknown of the PPE; number density alone flags it.
+TEST(SurfaceDetection, NeighbourCountKeepsSpreadInteriorParticlesAndTheCalmSurface) {
+  Block b = make_block();
+  ASSERT_EQ(b.ref.count0, 28);
+  const int min_count = static_cast<int>(std::ceil(0.85 * b.ref.count0));
+  ASSERT_EQ(min_count, 24);
+  const int nx = 30, nz = 20;
+  auto at = [&](int i, int j) { return std::size_t(j * nx + i); };
+  // number density alone: the top two layers (away from the side edges) are surface, the third not
+  for (int i = 5; i < nx - 5; ++i) {
+    ASSERT_TRUE(b.s.surface[at(i, nz - 1)]) << i;
+    ASSERT_TRUE(b.s.surface[at(i, nz - 2)]) << i;
+    ASSERT_FALSE(b.s.surface[at(i, nz - 3)]) << i;
+  }
+  // spread the neighbours of the deep particle radially by 5 %: n* drops below 0.97 n0
+  const Vec2 c = b.s.position[b.deep];
+  for (std::size_t k = 0; k < b.s.size(); ++k) {
+    const Vec2 d = b.s.position[k] - c;
+    if (k != b.deep && norm(d) < 4.5 * b.ref.l0) b.s.position[k] = c + d * 1.05;
+  }
+  b.nl.build(b.s.position, b.ref.re_lap * 1.01);
+  mps::update_number_density(b.s, b.nl, b.ref.re_n);
+  pressure::detect_free_surface(b.s, b.ref.n0, 0.97);
+  ASSERT_LT(b.s.number_density[b.deep], 0.97 * b.ref.n0);
+  EXPECT_TRUE(b.s.surface[b.deep]);  // number density alone: a spurious free surface inside
+  pressure::keep_full_neighbourhoods_interior(b.s, b.nl, b.ref.re_n, min_count);
+  EXPECT_FALSE(b.s.surface[b.deep]);
+  for (int i = 5; i < nx - 5; ++i) {
+    EXPECT_TRUE(b.s.surface[at(i, nz - 1)]) << i;
+    EXPECT_TRUE(b.s.surface[at(i, nz - 2)]) << i;
+  }
+  // the block's corners (11 neighbours) and side edges stay surface too
+  EXPECT_TRUE(b.s.surface[at(0, nz - 1)]);
+  EXPECT_TRUE(b.s.surface[at(0, nz / 2)]);
+}

@@ -22,6 +22,11 @@ struct MpsParameters {
   double re_number_density = 3.1;   ///< influence radius for n and the gradient [l0]
   double re_laplacian = 3.1;        ///< influence radius for the Laplacian [l0]
   double surface_threshold = 0.97;  ///< beta: free surface where n* < beta n0 [-]
+  /// "number_density" (n* < beta n0 alone) or "neighbor_count": a flagged particle with at least
+  /// ceil(surface_neighbor_ratio x count0) neighbours within re_n stays interior
+  /// (pressure::keep_full_neighbourhoods_interior).
+  std::string surface_detection = "number_density";
+  double surface_neighbor_ratio = 0.85;  ///< gamma of neighbor_count [-]
   double collision_distance = 0.5;  ///< particles closer than this are pushed apart [l0]
   double collision_restitution = 0.2;  ///< restitution coefficient of that collision [-]
   /// Pressure gradient model: "symmetric" ((P_i + P_j) pair form, momentum conserving),

@@ -38,6 +38,7 @@ using io_detail::SourceContext;
 const std::vector<std::string> kNegativePressure{"clamp", "allow"};
 const std::vector<std::string> kPressureSources{"mixed", "number_density"};
 const std::vector<std::string> kShifting{"none", "fickian"};
+const std::vector<std::string> kSurfaceDetection{"number_density", "neighbor_count"};
 const std::vector<std::string> kPressureGradients{"symmetric", "minimum", "corrected_minimum"};
 const std::vector<std::string> kSolidSides{"auto", "left", "right"};
 const std::vector<std::string> kProbeKinds{"pressure", "elevation", "front"};
@@ -130,6 +131,9 @@ void read_mps(MapReader& r, MpsParameters& m) {
   m.re_laplacian = r.number("re_laplacian", m.re_laplacian, between(1.0, false, 8.0, false));
   m.surface_threshold =
       r.number("surface_threshold", m.surface_threshold, between(0.0, false, 1.0, false));
+  m.surface_detection = r.choice("surface_detection", m.surface_detection, kSurfaceDetection);
+  m.surface_neighbor_ratio = r.number("surface_neighbor_ratio", m.surface_neighbor_ratio,
+                                      between(0.0, false, 1.0, true));
   m.collision_distance =
       r.number("collision_distance", m.collision_distance, between(0.0, true, 1.0, false));
   m.collision_restitution =
@@ -873,6 +877,8 @@ std::string resolved_case_yaml(const Case& c) {
   emit_number(out, "re_number_density", c.mps.re_number_density);
   emit_number(out, "re_laplacian", c.mps.re_laplacian);
   emit_number(out, "surface_threshold", c.mps.surface_threshold);
+  emit_name(out, "surface_detection", c.mps.surface_detection);
+  emit_number(out, "surface_neighbor_ratio", c.mps.surface_neighbor_ratio);
   emit_number(out, "collision_distance", c.mps.collision_distance);
   emit_number(out, "collision_restitution", c.mps.collision_restitution);
   emit_name(out, "pressure_gradient", c.mps.pressure_gradient);

@@ -16,6 +16,7 @@ ReferenceValues reference_values(double l0, double re_n_over_l0, double re_lap_o
       if (i == 0 && j == 0) continue;
       const double r = l0 * std::sqrt(double(i * i + j * j));
       ref.n0 += weight(r, ref.re_n);
+      if (r < ref.re_n) ++ref.count0;
       const double wl = weight(r, ref.re_lap);
       ref.n0_lap += wl;
       wr2 += wl * r * r;

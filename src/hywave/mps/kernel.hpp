@@ -14,6 +14,7 @@ struct ReferenceValues {
   double n0 = 0.0;        ///< number density with re_n, K&O 1996 eq. (4) [-]
   double n0_lap = 0.0;    ///< number density with re_lap [-]
   double lambda = 0.0;    ///< K&O 1996 eq. (11): sum w r^2 / sum w, with re_lap [m^2]
+  int count0 = 0;         ///< neighbours within re_n (28 at re_n = 3.1 l0) [-]
 };
 
 /// re_n and re_lap in units of l0.

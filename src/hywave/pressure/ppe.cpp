@@ -14,6 +14,22 @@ void detect_free_surface(ParticleSet& s, double n0, double beta) {
     s.surface[i] = s.kind[i] != Kind::Dummy && s.number_density[i] < beta * n0;
 }
 
+void keep_full_neighbourhoods_interior(ParticleSet& s, const NeighborList& nl, double re,
+                                       int min_count) {
+  const std::size_t n = s.size();
+  const double re2 = re * re;
+#pragma omp parallel for schedule(dynamic, par::kNeighborChunk)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!s.surface[i]) continue;
+    int count = 0;
+    for (std::uint32_t j : nl.within(i, re)) {
+      const double r2 = norm2(s.position[j] - s.position[i]);
+      if (r2 < re2 && r2 > 0.0) ++count;
+    }
+    if (count >= min_count) s.surface[i] = false;
+  }
+}
+
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
                   const PressureParameters& p, double density, double gravity, double dt,
                   PpeSystem& sys) {

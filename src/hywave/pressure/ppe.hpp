@@ -37,6 +37,21 @@ namespace hywave::pressure {
 /// Flags fluid and wall particles with n* < beta n0 as free surface (K&O 1996, eq. 15).
 void detect_free_surface(ParticleSet& s, double n0, double beta);
 
+/// The auxiliary test of mps.surface_detection = neighbor_count: a particle that
+/// detect_free_surface flagged stays an unknown of the PPE when it has at least `min_count`
+/// neighbours within `re` (all kinds, as in its number density): its neighbourhood is full, its
+/// deficit of number density comes from spread particles, not from missing ones. Neighbour counts
+/// as an auxiliary surface test are used in the MPS literature (e.g. Lee et al. 2011, Comput.
+/// Methods Appl. Mech. Engrg. 200); the threshold here is our own. On a still lattice at
+/// re = 3.1 l0 (28 neighbours) the top row has 17 and the second 22, the third 27 or more: with
+/// min_count = ceil(0.85 x 28) = 24 the calm surface keeps its two flagged rows. The case that
+/// asked for it: in the l0 = 0.005 m hybrid channel the fluid layer just above the interface row
+/// sits at n* = 0.969 n0 with 28-32 neighbours (0.3-0.7 mm further from the row than l0), so
+/// single particles there flicker to P = 0 at 15 cm depth; at dt 1.5 ms a cluster of them next to
+/// the left wall (t = 11.1 s) set off the row's runaway that lost fluid.
+void keep_full_neighbourhoods_interior(ParticleSet& s, const NeighborList& nl, double re,
+                                       int min_count);
+
 struct PpeSystem {
   CsrMatrix a;
   std::vector<double> b;                   ///< right-hand side [1/s^2]

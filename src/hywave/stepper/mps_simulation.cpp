@@ -240,6 +240,10 @@ StepReport MpsSimulation::advance(double dt) {
                     c.mps.collision_restitution, dt, scratch_vec_);  // too-close pairs
     mps::update_number_density(s, neighbors_, ref_.re_n);            // n* at r*
     pressure::detect_free_surface(s, ref_.n0, c.mps.surface_threshold);
+    if (c.mps.surface_detection == "neighbor_count")
+      pressure::keep_full_neighbourhoods_interior(
+          s, neighbors_, ref_.re_n,
+          static_cast<int>(std::ceil(c.mps.surface_neighbor_ratio * ref_.count0 - 1e-9)));
   }
   {
     ScopedTimer t(times_.ppe_assembly);
