@@ -49,7 +49,7 @@ from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
          "damping", "interface_depth", "interface", "channel_options", "long_channel",
-         "absorber", "second_order"]
+         "absorber", "shallow_heights", "second_order"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -103,6 +103,8 @@ SETTINGS = {
         # the window: from when the wave reflected at the far wall has passed the array, plus
         # 4 periods (the train's front spreads), then 10 periods
         "absorber": {"spacing": 0.01, "margin_periods": 4.0, "window_periods": 10},
+        # kh = 0.5: an 11 m tank (33k fluid particles), so a shorter window than the absorber's
+        "shallow_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4},
         "second_order": {"spacing": 0.01, "end": 30.0, "margin_periods": 2.0},
         "channel_options": {"end": 10.0, "spacing": 0.01,
                             # a second case (e.g. examples/channel_T0.7_h0.5.yaml) gets only
@@ -124,6 +126,7 @@ SETTINGS = {
         "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
         "long_channel": {"end": 10.0, "spacing": 0.025, "margin_periods": 4.0},
         "absorber": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
+        "shallow_heights": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
         "second_order": {"spacing": 0.02, "end": 16.5, "margin_periods": 2.0},
         "channel_options": {"end": 7.0, "spacing": 0.025,
                             "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": [],
@@ -165,6 +168,9 @@ ABSORBER_KH = [1.0, 2.0, 3.0]
 ABSORBER_OPTIONS = [("piston, default zone", "absorber", {}),
                     ("flap (hinge at the bottom), default zone", "absorber_flap",
                      {"wavemaker.type": "flap"})]
+# The same set-up at the bottom of issue 6's kh range for the heights (kh = 0.5).
+SHALLOW_KH = [0.5]
+SHALLOW_ZONE_WAVELENGTHS = 1.0
 ABSORBER_TARGET_H = 0.03    # the example's Biesel target height [m]
 BIESEL_TOL = 0.05           # issue 6: piston and flap heights within 5 % of the Biesel target
 ABSORBER_KR_MAX = 0.05
@@ -1486,13 +1492,14 @@ def validate_long_channel(r, figdir):
     return lines
 
 
-def absorber_case(kh, depth=ABSORBER_DEPTH, g=9.81):
-    """The piston_reflection set-up at kh: period, wavelength, tank length, the last gauge, and
+def absorber_case(kh, depth=ABSORBER_DEPTH, g=9.81, zone_wavelengths=1.5):
+    """The piston_reflection set-up at kh: period, wavelength, tank length (0.6 m, one wavelength
+    of gauges, a quarter wavelength of gap, the zone of `zone_wavelengths`), the last gauge, and
     the wave_setup dict of waves.py (the example's ramp of 2 periods)."""
     k = kh / depth
     period = round(2 * math.pi / math.sqrt(g * k * math.tanh(kh)), 4)
     L = 2 * math.pi / k
-    length = round(0.6 + 2.75 * L, 2)
+    length = round(0.6 + (1.25 + zone_wavelengths) * L, 2)
     return {"period": period, "wavelength": L, "length": length,
             "x_hi": round(0.6 + round(L / 0.05) * 0.05, 2),
             "setup": {"period": period, "depth": depth, "length": length, "ramp_periods": 2.0,
@@ -1502,6 +1509,91 @@ def absorber_case(kh, depth=ABSORBER_DEPTH, g=9.81):
 def kr_cell(res):
     """A reflection_array result's kr with its uncertainty, for the report's tables."""
     return f"{100 * res['kr']:.1f} ± {100 * res['kr_uncertainty']:.1f} %"
+
+
+def absorber_table(r, cfg, khs, case_file, zone_wavelengths=None):
+    """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of
+    ABSORBER_OPTIONS (the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
+    returns the report's table (with its commands line) and the (label, kh, kr) points of the
+    runs that could be analysed."""
+    jobs = []
+    for label, prefix, sets in ABSORBER_OPTIONS:
+        for kh in khs:
+            a = absorber_case(kh, zone_wavelengths=zone_wavelengths or 1.5)
+            t_end = (waves.reflected_arrival(a["setup"], 0.6, cfg["margin_periods"])
+                     + cfg["window_periods"] * a["period"])
+            run_sets = dict(sets, spacing=cfg["spacing"])
+            run_sets.update({"wavemaker.period": a["period"], "geometry.channel.length": a["length"],
+                             "gauges.to": a["x_hi"]})
+            if zone_wavelengths:
+                run_sets["absorber.length"] = round(zone_wavelengths * a["wavelength"], 3)
+            name = f"{prefix}_kh{kh:g}_spacing{cfg['spacing']:g}"
+            jobs.append(((label, kh, a), name, run_sets, round(t_end + 0.02, 2)))
+    # the longest runs first, so that the jobs share the cores to the end
+    order = sorted(range(len(jobs)), key=lambda i: -jobs[i][0][2]["length"])
+    done = dict(zip(order, run_jobs(r, [jobs[i] for i in order],
+                                    lambda j: (j[1], case_file, j[3], j[2]))))
+    results = [done[i] for i in range(len(jobs))]
+    lines = ["| wave maker, zone | kh | period | wavelength | gauges | window | incident H (vs "
+             f"Biesel {1e3 * ABSORBER_TARGET_H:g} mm) | k fitted vs linear | "
+             "height decay per wavelength | residual | kr | result | wall time |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|"]
+    plot = []
+    for ((label, kh, a), name, sets, end), (outdir, summ, cmd) in results:
+        if zone_wavelengths:
+            label = label.replace("default zone", f"zone {zone_wavelengths:g} wavelength")
+        msg = run_failure(summ)
+        if msg is not None:
+            lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | failed: {msg} | - |")
+            continue
+        try:
+            res = waves.reflection_array(outdir, 0.6, a["x_hi"],
+                                         margin_periods=cfg["margin_periods"])
+        except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
+            lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | analysis: {e} | - |")
+            continue
+        ok = res["kr"] < ABSORBER_KR_MAX
+        h_err = 2 * res["incident"] / ABSORBER_TARGET_H - 1
+        h_ok = abs(h_err) <= BIESEL_TOL
+        lines.append(f"| {label} | {kh:g} | {a['period']:.4f} s | {a['wavelength']:.3f} m | "
+                     f"{res['gauges']} ({res['x_range'][0]:.2f}-{res['x_range'][1]:.2f} m) | "
+                     f"{res['window'][0]:.1f}-{res['window'][1]:.1f} s | "
+                     f"{2e3 * res['incident']:.1f} mm ({100 * h_err:+.1f} %, {pf(h_ok)}) | "
+                     f"{100 * (res['k'] / res['k_linear'] - 1):+.1f} % | "
+                     f"{100 * res['height_decay_per_wavelength']:+.1f} % | "
+                     f"{100 * res['residual']:.1f} % | {kr_cell(res)} | {pf(ok)} | "
+                     f"{fmt_s(summ['wall_time_s'])} |")
+        plot.append((label, kh, res["kr"]))
+    return lines + commands_lines(results), plot
+
+
+def validate_shallow_heights(r, figdir):
+    """Issue 6: piston and flap heights against Biesel at the bottom of the kh range (0.5), by the
+    absorber section's set-up and analysis."""
+    cfg = SETTINGS[r.mode]["shallow_heights"]
+    case_file = "examples/piston_reflection.yaml"
+    a = absorber_case(SHALLOW_KH[0], zone_wavelengths=SHALLOW_ZONE_WAVELENGTHS)
+    lines = [f"## Piston and flap heights at kh = {', '.join(f'{k:g}' for k in SHALLOW_KH)}", "",
+             f"The absorber section's set-up (`{case_file}`, h = {ABSORBER_DEPTH:g} m, Biesel "
+             f"target 30 mm, pure MPS at l0 = {cfg['spacing']} m, tank 0.6 m + "
+             f"{1.25 + SHALLOW_ZONE_WAVELENGTHS:g} wavelengths: gauges every 0.05 m over one "
+             "wavelength from 0.6 m, a quarter wavelength of gap), "
+             f"its zone {SHALLOW_ZONE_WAVELENGTHS:g} wavelength long (`absorber.length`; the default "
+             "1.5 would be over half the tank, which the loader refuses), and its analysis "
+             "(`reflection_array`: incident and reflected waves "
+             "over the array, the complex wavenumber fitted), at the long-wave end of issue 6's "
+             f"kh = 0.5-3 (T = {a['period']:.4f} s, L = {a['wavelength']:.2f} m: a "
+             f"{a['length']:.2f} m tank). The window starts when the wave reflected at the far wall "
+             f"has passed the first gauge, plus {cfg['margin_periods']:g} periods, and lasts "
+             f"{cfg['window_periods']} periods (the absorber section's 4 + 10 periods would double "
+             "an hour-long run). The wave is shallow (Ursell number H L^2 / h^3 = "
+             f"{ABSORBER_TARGET_H * a['wavelength'] ** 2 / ABSORBER_DEPTH ** 3:.0f}): the "
+             "incident height is the first harmonic's, as Biesel's transfer function gives it; "
+             "the first-order piston radiates a free second harmonic here (Madsen), which the "
+             f"harmonic fit leaves out. Target (issue 6): within {100 * BIESEL_TOL:.0f} % of "
+             "Biesel; kr for information.", ""]
+    table, _ = absorber_table(r, cfg, SHALLOW_KH, case_file, SHALLOW_ZONE_WAVELENGTHS)
+    return lines + table
 
 
 def validate_absorber(r, figdir):
@@ -1529,51 +1621,8 @@ def validate_absorber(r, figdir):
              f"Targets (issue 6): kr under {100 * ABSORBER_KR_MAX:.0f} %; the incident height "
              f"(at the array's middle, one to two wavelengths from the paddle) within "
              f"{100 * BIESEL_TOL:.0f} % of the Biesel target.", ""]
-    jobs = []
-    for label, prefix, sets in ABSORBER_OPTIONS:
-        for kh in ABSORBER_KH:
-            a = absorber_case(kh)
-            t_end = (waves.reflected_arrival(a["setup"], 0.6, cfg["margin_periods"])
-                     + cfg["window_periods"] * a["period"])
-            run_sets = dict(sets, spacing=cfg["spacing"])
-            run_sets.update({"wavemaker.period": a["period"], "geometry.channel.length": a["length"],
-                             "gauges.to": a["x_hi"]})
-            name = f"{prefix}_kh{kh:g}_spacing{cfg['spacing']:g}"
-            jobs.append(((label, kh, a), name, run_sets, round(t_end + 0.02, 2)))
-    # the longest runs first, so that the jobs share the cores to the end
-    order = sorted(range(len(jobs)), key=lambda i: -jobs[i][0][2]["length"])
-    done = dict(zip(order, run_jobs(r, [jobs[i] for i in order],
-                                    lambda j: (j[1], case_file, j[3], j[2]))))
-    results = [done[i] for i in range(len(jobs))]
-    lines += ["| wave maker, zone | kh | period | wavelength | gauges | window | incident H (vs "
-              f"Biesel {1e3 * ABSORBER_TARGET_H:g} mm) | k fitted vs linear | "
-              "height decay per wavelength | residual | kr | result | wall time |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|"]
-    plot = []
-    for ((label, kh, a), name, sets, end), (outdir, summ, cmd) in results:
-        msg = run_failure(summ)
-        if msg is not None:
-            lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | failed: {msg} | - |")
-            continue
-        try:
-            res = waves.reflection_array(outdir, 0.6, a["x_hi"],
-                                         margin_periods=cfg["margin_periods"])
-        except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
-            lines.append(f"| {label} | {kh:g} | - | - | - | - | - | - | - | - | - | analysis: {e} | - |")
-            continue
-        ok = res["kr"] < ABSORBER_KR_MAX
-        h_err = 2 * res["incident"] / ABSORBER_TARGET_H - 1
-        h_ok = abs(h_err) <= BIESEL_TOL
-        lines.append(f"| {label} | {kh:g} | {a['period']:.4f} s | {a['wavelength']:.3f} m | "
-                     f"{res['gauges']} ({res['x_range'][0]:.2f}-{res['x_range'][1]:.2f} m) | "
-                     f"{res['window'][0]:.1f}-{res['window'][1]:.1f} s | "
-                     f"{2e3 * res['incident']:.1f} mm ({100 * h_err:+.1f} %, {pf(h_ok)}) | "
-                     f"{100 * (res['k'] / res['k_linear'] - 1):+.1f} % | "
-                     f"{100 * res['height_decay_per_wavelength']:+.1f} % | "
-                     f"{100 * res['residual']:.1f} % | {kr_cell(res)} | {pf(ok)} | "
-                     f"{fmt_s(summ['wall_time_s'])} |")
-        plot.append((label, kh, res["kr"]))
-    lines += commands_lines(results)
+    table, plot = absorber_table(r, cfg, ABSORBER_KH, case_file)
+    lines += table
     # the long hybrid channel (the long_channel case's runs, if present): the same array method
     # over the last wavelength before its zone; each run labelled by its resolved interface
     # options (the defaults changed after some of these runs were made)
@@ -1849,6 +1898,8 @@ def main(argv=None):
                 body += validate_long_channel(r, figdir)
             elif name == "absorber":
                 body += validate_absorber(r, figdir)
+            elif name == "shallow_heights":
+                body += validate_shallow_heights(r, figdir)
             elif name == "second_order":
                 body += validate_second_order(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
