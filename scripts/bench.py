@@ -49,10 +49,16 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 import hywave_io  # noqa: E402
+import waves  # noqa: E402
 from report_format import fmt_s, pf  # noqa: E402
 
 BENCH_CASE = "examples/bench_dambreak.yaml"
 CHANNEL_CASE = "examples/channel_T1.0_h0.5.yaml"
+# The channel's fast settings, run beside its defaults: a 1.5 ms step (the interface row's short-wave
+# damping is a rate since 40303e4, so it keeps its strength per second) with the neighbour-count
+# surface test, without which the fluid layer above the row flickers to P = 0 and the row leaks at
+# that step (session 22: t = 11.4 s); the report gives both runs' waves (scripts/waves.py).
+CHANNEL_FAST_SETS = ["time.dt_max=0.0015", "mps.surface_detection=neighbor_count"]
 FRONT_DATA = "examples/data/dambreak_front.csv"
 COLUMN_WIDTH = 1.0   # L of the benchmark column [m]
 COLUMN_AREA = 2.0    # its area, 1 m x 2 m [m^2]; spacing = sqrt(area / fluid count)
@@ -402,9 +408,11 @@ class Bench:
         c = self.cfg
         sets = [f"spacing={c['channel_spacing']!r}"]
         hybrid = self.run_case("channel_hybrid", CHANNEL_CASE, c["channel_threads"], c["channel_end"], sets)
+        fast = self.run_case("channel_hybrid_fast", CHANNEL_CASE, c["channel_threads"],
+                             c["channel_end"], sets + CHANNEL_FAST_SETS)
         pure = (self.run_case("channel_pure", CHANNEL_CASE, c["channel_threads"], c["channel_end"],
                               sets + ["hybrid=false"]) if pure_mps else None)
-        return {"hybrid": hybrid, "pure": pure}
+        return {"hybrid": hybrid, "hybrid_fast": fast, "pure": pure}
 
 
 # -- report ----------------------------------------------------------------------------------
@@ -601,24 +609,35 @@ def channel_section(ch, cfg, quick):
         return out + ["Not run: `scripts/bench.py --channel` runs it (hours).", ""]
     out += [f"`{CHANNEL_CASE}` with `--set spacing={cfg['channel_spacing']}`, {cfg['channel_end']:g} s "
             f"simulated, {cfg['channel_threads']} threads" + (" (**--quick: coarse and short**)" if quick else "")
-            + "; hybrid (BEM below z = -d) and with `--set hybrid=false` (particles to the bottom).", "",
+            + "; hybrid (BEM below z = -d) with the case's settings, hybrid with the fast settings "
+            f"(`--set {' --set '.join(CHANNEL_FAST_SETS)}`), and with `--set hybrid=false` "
+            "(particles to the bottom). The waves of each run by `scripts/waves.py` (gauges 0.4-2.6 m "
+            "before the far wall's reflection): wavelength against linear theory, mean height, "
+            "height decay per wavelength.", "",
             "| run | status | wall | steps | particles | us / particle-step | PPE iterations / step | "
-            "bem_solve | peak memory |",
-            "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
-    for key in ("hybrid", "pure"):
-        r = ch[key]
+            "bem_solve | peak memory | wavelength error | mean H | decay per wavelength |",
+            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for key in ("hybrid", "hybrid_fast", "pure"):
+        r = ch.get(key)
         if r is None:
-            out.append(f"| {key} | not run (`--channel-hybrid`; `--channel` runs it too) | | | | | | | |")
+            out.append(f"| {key} | not run (`--channel-hybrid`; `--channel` runs it too) |"
+                       + " |" * 10)
             continue
         s = r["summary"] or {}
         if r["status"] != "completed":
-            out.append(f"| {key} | **failed**: {r['message']} | {fmt_s(r['wall'])} | | | | | | |")
+            out.append(f"| {key} | **failed**: {r['message']} | {fmt_s(r['wall'])} |" + " |" * 9)
             continue
         bem = s["phases_s"].get("bem_solve")
+        try:
+            w = waves.analyse_run(r["outdir"])
+            wave = (f"{100 * w['wavelength_error']:+.2f} % | {1e3 * w['mean_height']:.1f} mm | "
+                    f"{100 * w['height_decay_per_wavelength']:.2f} %")
+        except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
+            wave = f"analysis: {e} | | "
         out.append(f"| {key} | completed | {fmt_s(r['wall'])} | {s['n_steps']} | "
                    f"{s['n_particles']['total']} | {s['us_per_particle_step']:.3g} | "
                    f"{s['ppe_iterations_mean']:.1f} | {fmt_s(bem) if bem is not None else '-'} | "
-                   f"{r['rss'] / 2**20:.0f} MiB |")
+                   f"{r['rss'] / 2**20:.0f} MiB | {wave} |")
     out.append("")
     return out
 
@@ -775,9 +794,12 @@ def write_report(bench, info, results, path):
     else:
         h, p = ch["hybrid"], ch["pure"]
         hok, pok = h["status"] == "completed", p is not None and p["status"] == "completed"
-        meas = fmt_s(h["wall"]) if hok else f"run failed ({h['message']})"
-        res = na if quick else (pf(h["wall"] < TARGET_CHANNEL_HYBRID_S) if hok else "FAIL (run failed)")
-        lines.append(f"| {h_what} | {meas} | {res} |")
+        for run, label in ((h, "case settings"), (ch["hybrid_fast"], "fast settings")):
+            ok = run["status"] == "completed"
+            meas = fmt_s(run["wall"]) if ok else f"run failed ({run['message']})"
+            res = na if quick else (pf(run["wall"] < TARGET_CHANNEL_HYBRID_S) if ok
+                                    else "FAIL (run failed)")
+            lines.append(f"| {h_what}, {label} | {meas} | {res} |")
         if p is None:
             lines.append(f"| {r_what} | not run (--channel-hybrid: the pure-MPS run needs --channel) | - |")
         elif hok and pok:
