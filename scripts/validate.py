@@ -103,7 +103,7 @@ SETTINGS = {
         # the window: from when the wave reflected at the far wall has passed the array, plus
         # 4 periods (the train's front spreads), then 10 periods
         "absorber": {"spacing": 0.01, "margin_periods": 4.0, "window_periods": 10},
-        # kh = 0.5: an 11 m tank (33k fluid particles), so a shorter window than the absorber's
+        # kh = 0.5: a 9 m tank (27k fluid particles), so a shorter window than the absorber's
         "shallow_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4},
         "second_order": {"spacing": 0.01, "end": 30.0, "margin_periods": 2.0},
         "channel_options": {"end": 10.0, "spacing": 0.01,
@@ -162,6 +162,7 @@ LONG_REFLECTION_MARGIN = 1.0
 # at each kh of ABSORBER_KH in h = 0.3 m, for each wave maker of ABSORBER_OPTIONS. The tank is
 # 0.6 m + 2.75 wavelengths (gauges over one wavelength from 0.6 m, a quarter wavelength of gap,
 # the zone's 1.5 wavelengths).
+ABSORBER_CASE = "examples/piston_reflection.yaml"
 ABSORBER_DEPTH = 0.3
 ABSORBER_KH = [1.0, 2.0, 3.0]
 # Rows: label, run-name prefix, --set overrides (the wave maker and the zone).
@@ -1511,7 +1512,7 @@ def kr_cell(res):
     return f"{100 * res['kr']:.1f} ± {100 * res['kr_uncertainty']:.1f} %"
 
 
-def absorber_table(r, cfg, khs, case_file, zone_wavelengths=None):
+def absorber_table(r, cfg, khs, zone_wavelengths=None):
     """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of
     ABSORBER_OPTIONS (the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
     returns the report's table (with its commands line) and the (label, kh, kr) points of the
@@ -1532,7 +1533,7 @@ def absorber_table(r, cfg, khs, case_file, zone_wavelengths=None):
     # the longest runs first, so that the jobs share the cores to the end
     order = sorted(range(len(jobs)), key=lambda i: -jobs[i][0][2]["length"])
     done = dict(zip(order, run_jobs(r, [jobs[i] for i in order],
-                                    lambda j: (j[1], case_file, j[3], j[2]))))
+                                    lambda j: (j[1], ABSORBER_CASE, j[3], j[2]))))
     results = [done[i] for i in range(len(jobs))]
     lines = ["| wave maker, zone | kh | period | wavelength | gauges | window | incident H (vs "
              f"Biesel {1e3 * ABSORBER_TARGET_H:g} mm) | k fitted vs linear | "
@@ -1567,14 +1568,16 @@ def absorber_table(r, cfg, khs, case_file, zone_wavelengths=None):
     return lines + commands_lines(results), plot
 
 
-def validate_shallow_heights(r, figdir):
+def validate_shallow_heights(r):
     """Issue 6: piston and flap heights against Biesel at the bottom of the kh range (0.5), by the
     absorber section's set-up and analysis."""
     cfg = SETTINGS[r.mode]["shallow_heights"]
-    case_file = "examples/piston_reflection.yaml"
     a = absorber_case(SHALLOW_KH[0], zone_wavelengths=SHALLOW_ZONE_WAVELENGTHS)
+    full = SETTINGS[r.mode]["absorber"]
+    extra = (full["margin_periods"] + full["window_periods"] - cfg["margin_periods"]
+             - cfg["window_periods"]) * a["period"]
     lines = [f"## Piston and flap heights at kh = {', '.join(f'{k:g}' for k in SHALLOW_KH)}", "",
-             f"The absorber section's set-up (`{case_file}`, h = {ABSORBER_DEPTH:g} m, Biesel "
+             f"The absorber section's set-up (`{ABSORBER_CASE}`, h = {ABSORBER_DEPTH:g} m, Biesel "
              f"target 30 mm, pure MPS at l0 = {cfg['spacing']} m, tank 0.6 m + "
              f"{1.25 + SHALLOW_ZONE_WAVELENGTHS:g} wavelengths: gauges every 0.05 m over one "
              "wavelength from 0.6 m, a quarter wavelength of gap), "
@@ -1585,14 +1588,15 @@ def validate_shallow_heights(r, figdir):
              f"kh = 0.5-3 (T = {a['period']:.4f} s, L = {a['wavelength']:.2f} m: a "
              f"{a['length']:.2f} m tank). The window starts when the wave reflected at the far wall "
              f"has passed the first gauge, plus {cfg['margin_periods']:g} periods, and lasts "
-             f"{cfg['window_periods']} periods (the absorber section's 4 + 10 periods would add 18 s "
-             "to each 30-s run). The wave is shallow (Ursell number H L^2 / h^3 = "
+             f"{cfg['window_periods']} periods (the absorber section's "
+             f"{full['margin_periods']:g} + {full['window_periods']} periods would add "
+             f"{extra:.0f} s to each run). The wave is shallow (Ursell number H L^2 / h^3 = "
              f"{ABSORBER_TARGET_H * a['wavelength'] ** 2 / ABSORBER_DEPTH ** 3:.0f}): the "
              "incident height is the first harmonic's, as Biesel's transfer function gives it; "
              "the first-order piston radiates a free second harmonic here (Madsen), which the "
              f"harmonic fit leaves out. Target (issue 6): within {100 * BIESEL_TOL:.0f} % of "
              "Biesel; kr for information.", ""]
-    table, _ = absorber_table(r, cfg, SHALLOW_KH, case_file, SHALLOW_ZONE_WAVELENGTHS)
+    table, _ = absorber_table(r, cfg, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS)
     return lines + table
 
 
@@ -1601,9 +1605,8 @@ def validate_absorber(r, figdir):
     kh = 1-3 (piston and flap waves, pure MPS), and the reflection by the same array method in
     front of the long hybrid channel's zone."""
     cfg = SETTINGS[r.mode]["absorber"]
-    case_file = "examples/piston_reflection.yaml"
     lines = ["## Absorbing zone: reflection for kh = 1-3; piston and flap heights", "",
-             f"`{case_file}`: regular piston and flap waves in h = {ABSORBER_DEPTH:g} m, Biesel target "
+             f"`{ABSORBER_CASE}`: regular piston and flap waves in h = {ABSORBER_DEPTH:g} m, Biesel target "
              f"height 30 mm, pure MPS at l0 = {cfg['spacing']} m, for kh = "
              f"{', '.join(f'{k:g}' for k in ABSORBER_KH)} (the period set for kh). The tank is 0.6 m "
              "+ 2.75 wavelengths: gauges every 0.05 m over one wavelength from 0.6 m, a quarter "
@@ -1621,7 +1624,7 @@ def validate_absorber(r, figdir):
              f"Targets (issue 6): kr under {100 * ABSORBER_KR_MAX:.0f} %; the incident height "
              f"(at the array's middle, one to two wavelengths from the paddle) within "
              f"{100 * BIESEL_TOL:.0f} % of the Biesel target.", ""]
-    table, plot = absorber_table(r, cfg, ABSORBER_KH, case_file)
+    table, plot = absorber_table(r, cfg, ABSORBER_KH)
     lines += table
     # the long hybrid channel (the long_channel case's runs, if present): the same array method
     # over the last wavelength before its zone; each run labelled by its resolved interface
@@ -1899,7 +1902,7 @@ def main(argv=None):
             elif name == "absorber":
                 body += validate_absorber(r, figdir)
             elif name == "shallow_heights":
-                body += validate_shallow_heights(r, figdir)
+                body += validate_shallow_heights(r)
             elif name == "second_order":
                 body += validate_second_order(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure

@@ -85,7 +85,7 @@ TEST(PpeSource, NearSurfaceCompressionOnlyDropsTheDeficitThere) {
 TEST(SurfaceDetection, NeighbourCountKeepsSpreadInteriorParticlesAndTheCalmSurface) {
   Block b = make_block();
   ASSERT_EQ(b.ref.count0, 28);
-  const int min_count = static_cast<int>(std::ceil(0.85 * b.ref.count0));
+  const int min_count = pressure::full_neighbourhood_count(b.ref, 0.85);
   ASSERT_EQ(min_count, 24);
   const int nx = 30, nz = 20;
   auto at = [&](int i, int j) { return std::size_t(j * nx + i); };

@@ -150,8 +150,8 @@ inline constexpr double kShortWaveReferenceStep = 1.0e-3;
 /// At dt = 1 ms it is the single full application the examples were validated with. Applied
 /// once a step whatever the step (before), the damping per second fell as 1/dt: at dt 1.5 ms the
 /// row of the l0 = 0.005 m T = 1 s channel grew bumps mid-tank (x = 1 m) and leaked from
-/// t = 5.1 s; at the rate it ran to 11.4 s (and then failed at the left wall; docs/PERFORMANCE.md
-/// has no run at that step).
+/// t = 5.1 s; at the rate it ran to 11.4 s (and then failed at the left wall, set off by spurious
+/// free-surface particles above the row, which mps.surface_detection = neighbor_count removes).
 void damp_short_waves_over(std::vector<double>& phi, int width, double dt,
                            std::vector<double>& work);
 

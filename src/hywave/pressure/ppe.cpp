@@ -30,6 +30,10 @@ void keep_full_neighbourhoods_interior(ParticleSet& s, const NeighborList& nl, d
   }
 }
 
+int full_neighbourhood_count(const mps::ReferenceValues& ref, double ratio) {
+  return static_cast<int>(std::ceil(ratio * ref.count0 - 1e-9));  // 0.85 x 28 = 23.8 -> 24
+}
+
 void assemble_ppe(const ParticleSet& s, const NeighborList& nl, const mps::ReferenceValues& ref,
                   const PressureParameters& p, double density, double gravity, double dt,
                   PpeSystem& sys) {

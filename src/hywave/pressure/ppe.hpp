@@ -51,6 +51,9 @@ void detect_free_surface(ParticleSet& s, double n0, double beta);
 /// the left wall (t = 11.1 s) set off the row's runaway that lost fluid.
 void keep_full_neighbourhoods_interior(ParticleSet& s, const NeighborList& nl, double re,
                                        int min_count);
+/// min_count of keep_full_neighbourhoods_interior for mps.surface_neighbor_ratio `ratio`:
+/// ceil(ratio x ref.count0) (24 at 0.85 and re_n = 3.1 l0).
+int full_neighbourhood_count(const mps::ReferenceValues& ref, double ratio);
 
 struct PpeSystem {
   CsrMatrix a;

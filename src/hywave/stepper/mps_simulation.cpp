@@ -45,6 +45,9 @@ MpsSimulation::MpsSimulation(const Case& c)
                          c.fluid.density, c.spacing);
     bodies_.back().attach(particles_);
   }
+  if (c.mps.surface_detection == "neighbor_count")
+    surface_min_neighbours_ =
+        pressure::full_neighbourhood_count(ref_, c.mps.surface_neighbor_ratio);
   skin_ = 0.5 * c.spacing;
   cutoff_ = std::max(ref_.re_n, ref_.re_lap) + skin_;
   near_cutoff_ = std::min(ref_.re_n, ref_.re_lap) + skin_;  // the short-range operators' list
@@ -240,10 +243,9 @@ StepReport MpsSimulation::advance(double dt) {
                     c.mps.collision_restitution, dt, scratch_vec_);  // too-close pairs
     mps::update_number_density(s, neighbors_, ref_.re_n);            // n* at r*
     pressure::detect_free_surface(s, ref_.n0, c.mps.surface_threshold);
-    if (c.mps.surface_detection == "neighbor_count")
-      pressure::keep_full_neighbourhoods_interior(
-          s, neighbors_, ref_.re_n,
-          static_cast<int>(std::ceil(c.mps.surface_neighbor_ratio * ref_.count0 - 1e-9)));
+    if (surface_min_neighbours_ > 0)
+      pressure::keep_full_neighbourhoods_interior(s, neighbors_, ref_.re_n,
+                                                  surface_min_neighbours_);
   }
   {
     ScopedTimer t(times_.ppe_assembly);

@@ -105,6 +105,9 @@ class MpsSimulation {
 
   double time_ = 0.0;
   double gravity_ = 0.0;   ///< gravity of the step being taken (time.gravity_ramp) [m/s^2]
+  /// mps.surface_detection = neighbor_count: the neighbours that keep a flagged particle
+  /// interior (pressure::full_neighbourhood_count); 0 with number_density alone.
+  int surface_min_neighbours_ = 0;
   bool settling_ = false;  ///< inside settle(): solids and interface held, clock stopped
   long steps_ = 0;
   double last_dt_ = 0.0;
