@@ -188,5 +188,50 @@ class SecondHarmonics(unittest.TestCase):
         self.assertAlmostEqual(waves.piston_transfer(1.0), 0.9817893073130344, delta=1e-14)
 
 
+class Drift(unittest.TestCase):
+    def test_stokes_drift_carries_the_waves_mass_transport(self):
+        # int u_s dz over the depth = E / (rho c) = g a^2 / (2 c) (Stokes drift, linear theory)
+        for period, depth, a in [(1.0, 0.5, 0.015), (2.2858, 0.3, 0.015), (0.6359, 0.3, 0.01)]:
+            d = waves.dispersion(period, depth)
+            z = np.linspace(-depth, 0.0, 20001)
+            u = waves.stokes_drift(period, depth, a, z)
+            flux = float(np.sum(0.5 * (u[1:] + u[:-1]) * np.diff(z)))
+            self.assertAlmostEqual(flux / (9.81 * a * a / (2 * d["c"])), 1.0, delta=1e-6)
+            self.assertGreater(u[-1], u[0])  # largest at the surface
+
+    def test_current_wavenumber_is_dopplers(self):
+        period, depth = 0.6359, 0.3
+        d = waves.dispersion(period, depth)
+        self.assertAlmostEqual(waves.current_wavenumber(period, depth, 0.0) / d["k"], 1.0, delta=1e-12)
+        omega = 2 * math.pi / period
+        for u in (-0.05, 0.02, 0.1):
+            k = waves.current_wavenumber(period, depth, u)
+            self.assertAlmostEqual(k * u + math.sqrt(9.81 * k * math.tanh(k * depth)), omega, delta=1e-9)
+            # a following current lengthens the wave; a weak one by dk/k = -U/cg to first order
+            self.assertEqual(k < d["k"], u > 0)
+        k = waves.current_wavenumber(period, depth, 0.002)
+        self.assertAlmostEqual((k / d["k"] - 1) / (-0.002 / d["cg"]), 1.0, delta=0.01)
+
+    def test_drift_profile_bins_by_first_depth(self):
+        rng = np.random.default_rng(3)
+        n = 4000
+        x0 = rng.uniform(0.0, 2.0, n)
+        z0 = rng.uniform(-0.3, 0.0, n)
+        dt = 5.0
+        u = np.where(z0 > -0.1, 0.04, -0.01)  # a surface current over a return flow
+        ids = np.arange(n) + 100
+        order = rng.permutation(n)  # the second frame lists the particles in another order
+        x1 = (x0 + u * dt)[order]
+        drop = ids[order][:10]  # particles gone by the second frame are left out
+        keep = ~np.isin(ids[order], drop)
+        rows = waves.drift_profile(ids, x0, z0, ids[order][keep], x1[keep], dt, (0.5, 1.5),
+                                   [-0.3, -0.2, -0.1, 0.0])
+        self.assertEqual([r[:2] for r in rows], [(-0.3, -0.2), (-0.2, -0.1), (-0.1, 0.0)])
+        for (lo, hi, mean, count), want in zip(rows, (-0.01, -0.01, 0.04)):
+            self.assertAlmostEqual(mean, want, delta=1e-12)
+            sel = (x0 >= 0.5) & (x0 < 1.5) & (z0 >= lo) & (z0 < hi) & ~np.isin(ids, drop)
+            self.assertEqual(count, int(sel.sum()))
+
+
 if __name__ == "__main__":
     unittest.main()

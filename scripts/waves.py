@@ -22,8 +22,11 @@ With --second-harmonics X1,X2, the second harmonic of a piston wave over the gau
 split into the part bound to the first-order wave and a free wave of frequency 2 omega (what
 Madsen's second-order paddle motion, wavemaker.second_order, removes), with the expected values.
 
+With --drift T0,T1 [--x-range X1,X2], the fluid particles' mean horizontal velocity between the
+frames nearest T0 and T1, by initial depth, against the Stokes drift of linear theory.
+
 Usage: waves.py OUTDIR [--json] [--standing] [--reflection X1,X2 | --reflection-array X1,X2 |
-                --second-harmonics X1,X2] [--window T0,T1]
+                --second-harmonics X1,X2 | --drift T0,T1 [--x-range X1,X2]] [--window T0,T1]
 """
 import json
 import math
@@ -310,6 +313,89 @@ def steadiness(outdir, x, period, first, last, span=0.1):
             "t": tm, "H": h}
 
 
+def stokes_drift(period, depth, amplitude, z, g=9.81):
+    """Lagrangian mean velocity of a linear progressive wave of amplitude a at depth z (inviscid,
+    no Eulerian mean flow; Stokes 1847): u_s(z) = omega k a^2 cosh(2k(z + h)) / (2 sinh^2(kh))
+    [m/s]. Its depth integral is the mass transport omega a^2 / (2 tanh kh) = E / (rho c)."""
+    d = dispersion(period, depth, g)
+    k, omega = d["k"], 2 * math.pi / period
+    z = np.asarray(z, dtype=float)
+    return omega * k * amplitude ** 2 * np.cosh(2 * k * (z + depth)) / (2 * math.sinh(k * depth) ** 2)
+
+
+def current_wavenumber(period, depth, current, g=9.81):
+    """Wavenumber of a wave of fixed absolute frequency omega on a uniform current U (Doppler:
+    omega = k U + sqrt(g k tanh kh)); U > 0 follows the wave and lengthens it."""
+    omega = 2 * math.pi / period
+    k = dispersion(period, depth, g)["k"]
+    for _ in range(100):
+        sig = math.sqrt(g * k * math.tanh(k * depth))
+        f = k * current + sig - omega
+        dsig = 0.5 * g * (math.tanh(k * depth) + k * depth / math.cosh(k * depth) ** 2) / sig
+        k_new = k - f / (current + dsig)
+        if abs(k_new - k) < 1e-14 * k:
+            return k_new
+        k = k_new
+    return k
+
+
+def drift_profile(ids0, x0, z0, ids1, x1, dt, x_range, z_edges):
+    """Mean horizontal velocity of the particles of ids0 (positions x0, z0 at the first time)
+    over dt, from their horizontal positions x1 at the second time (ids1; particles missing
+    there are left out), binned by their first depth in z_edges, for first x in x_range.
+    Returns [(z_lo, z_hi, mean velocity or nan, count), ...]. Over a time much longer than a
+    period the orbital motion averages out and this is the Lagrangian mean (drift) velocity."""
+    later = dict(zip(np.asarray(ids1).tolist(), np.asarray(x1, dtype=float).tolist()))
+    x0, z0 = np.asarray(x0, dtype=float), np.asarray(z0, dtype=float)
+    inside = (x0 >= x_range[0]) & (x0 < x_range[1])
+    rows = []
+    for lo, hi in zip(z_edges[:-1], z_edges[1:]):
+        sel = np.nonzero(inside & (z0 >= lo) & (z0 < hi))[0]
+        d = [later[int(ids0[i])] - x0[i] for i in sel if int(ids0[i]) in later]
+        rows.append((lo, hi, float(np.mean(d)) / dt if d else float("nan"), len(d)))
+    return rows
+
+
+def lagrangian_drift(outdir, t0, t1, x_range, dz=0.02):
+    """drift_profile() of a run's fluid particles between its frames nearest t0 and t1, in depth
+    bands of dz from the bottom to the crest, with the Stokes drift of linear theory at the
+    band's middle for the height measured over the gauges in x_range (the window t0..t1). A
+    model whose surface particles drift much faster than Stokes carries an Eulerian mean
+    current, which lengthens its waves by Doppler (current_wavenumber)."""
+    w = wave_setup(outdir)
+    a, b = hywave_io.frame_at(outdir, time=t0), hywave_io.frame_at(outdir, time=t1)
+    fa = np.asarray(a.arrays["kind"]) == 0
+    fb = np.asarray(b.arrays["kind"]) == 0
+    top = float(np.max(np.asarray(a.z)[fa]))
+    edges = list(np.arange(-w["depth"], top + dz, dz))
+    rows = drift_profile(np.asarray(a.arrays["id"])[fa], np.asarray(a.x)[fa], np.asarray(a.z)[fa],
+                         np.asarray(b.arrays["id"])[fb], np.asarray(b.x)[fb], b.time - a.time,
+                         x_range, edges)
+    pr = hywave_io.read_probes(outdir)
+    cols = array_gauges(pr, x_range[0], x_range[1], 1)
+    m = (pr["t"] >= a.time) & (pr["t"] <= b.time)
+    omega = 2 * math.pi / w["period"]
+    amp = float(np.mean([abs(complex(*harmonic(pr["t"][m], pr[n][m], omega))) for _, n in cols]))
+    out = []
+    k = dispersion(w["period"], w["depth"], w["g"])["k"]
+    h = w["depth"]
+    current, weight = 0.0, 0.0
+    for lo, hi, u, n in rows:
+        zm = min(0.5 * (lo + hi), 0.0)
+        us = float(stokes_drift(w["period"], h, amp, zm, w["g"]))
+        out.append({"z_lo": lo, "z_hi": hi, "u": u, "count": n, "stokes": us})
+        if n and lo < 0.0:
+            # Stewart & Joy (1974): a weak sheared current U(z) Doppler-shifts the wave as a
+            # uniform one of 2k int U cosh(2k(z + h)) dz / sinh(2kh) (the weight integrates to 1)
+            wz = 2 * k * math.cosh(2 * k * (zm + h)) / math.sinh(2 * k * h) * (min(hi, 0.0) - lo)
+            current += (u - us) * wz
+            weight += wz
+    current = current / weight if weight > 0 else float("nan")
+    k_cur = current_wavenumber(w["period"], h, current, w["g"]) if np.isfinite(current) else current
+    return {"t0": a.time, "t1": b.time, "x_range": list(x_range), "amplitude": amp,
+            "bands": out, "eulerian_current": current, "k_current_over_linear": k_cur / k}
+
+
 def piston_transfer(kh):
     """Biesel's H/S of a piston (src/hywave/wavemakers/linear_theory.hpp, eq. 2)."""
     return 2 * (math.cosh(2 * kh) - 1) / (math.sinh(2 * kh) + 2 * kh)
@@ -559,6 +645,24 @@ def main(argv):
               f"free {1e3 * r['free']:.3f} mm (Madsen: {1e3 * r['free_expected']:.3f}; second_order "
               f"{'on' if r['second_order'] else 'off'}), free phase "
               f"{math.degrees(r['free_phase']):+.0f} deg, residual {100 * r['residual']:.0f} %")
+        return 0
+    if "--drift" in argv:
+        t0, t1 = pair_argument(argv, "--drift")
+        xr = pair_argument(argv, "--x-range") or (0.0, float("inf"))
+        r = lagrangian_drift(argv[1], t0, t1, xr)
+        if "--json" in argv:
+            print(json.dumps(r, indent=2))
+            return 0
+        print(f"fluid particles' mean horizontal velocity, frames t = {r['t0']:.2f}-{r['t1']:.2f} s, "
+              f"x in [{xr[0]:g}, {xr[1]:g}) m; Stokes drift for the gauges' amplitude "
+              f"{1e3 * r['amplitude']:.2f} mm:")
+        for b in r["bands"]:
+            if b["count"]:
+                print(f"  z {b['z_lo']:+.3f} to {b['z_hi']:+.3f} m: {1e3 * b['u']:+7.2f} mm/s "
+                      f"(Stokes {1e3 * b['stokes']:+6.2f}; {b['count']} particles)")
+        print(f"Eulerian mean (drift - Stokes) weighted as the wave feels it (Stewart & Joy 1974): "
+              f"{1e3 * r['eulerian_current']:+.2f} mm/s; on it linear theory's k would be "
+              f"{100 * (r['k_current_over_linear'] - 1):+.2f} % off the still-water k")
         return 0
     if "--reflection-array" in argv:
         r = reflection_array(argv[1], *pair_argument(argv, "--reflection-array"),
