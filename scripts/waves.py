@@ -364,6 +364,9 @@ def lagrangian_drift(outdir, t0, t1, x_range, dz=0.02):
     current, which lengthens its waves by Doppler (current_wavenumber)."""
     w = wave_setup(outdir)
     a, b = hywave_io.frame_at(outdir, time=t0), hywave_io.frame_at(outdir, time=t1)
+    if not b.time > a.time:
+        raise SystemExit(f"waves.py: {outdir}: the frames nearest t = {t0:g} and {t1:g} s are both "
+                         f"at t = {a.time:g} s; give two times that have frames between them")
     fa = np.asarray(a.arrays["kind"]) == 0
     fb = np.asarray(b.arrays["kind"]) == 0
     top = float(np.max(np.asarray(a.z)[fa]))
@@ -386,11 +389,13 @@ def lagrangian_drift(outdir, t0, t1, x_range, dz=0.02):
         out.append({"z_lo": lo, "z_hi": hi, "u": u, "count": n, "stokes": us})
         if n and lo < 0.0:
             # Stewart & Joy (1974): a weak sheared current U(z) Doppler-shifts the wave as a
-            # uniform one of 2k int U cosh(2k(z + h)) dz / sinh(2kh) (the weight integrates to 1)
+            # uniform one of 2k int U cosh(2k(z + h)) dz / sinh(2kh) over the depth (the weight
+            # integrates to 1); depths without particles (a hybrid run's lower region, potential
+            # flow) carry no mean current
             wz = 2 * k * math.cosh(2 * k * (zm + h)) / math.sinh(2 * k * h) * (min(hi, 0.0) - lo)
             current += (u - us) * wz
             weight += wz
-    current = current / weight if weight > 0 else float("nan")
+    current = current if weight > 0 else float("nan")
     k_cur = current_wavenumber(w["period"], h, current, w["g"]) if np.isfinite(current) else current
     return {"t0": a.time, "t1": b.time, "x_range": list(x_range), "amplitude": amp,
             "bands": out, "eulerian_current": current, "k_current_over_linear": k_cur / k}
