@@ -49,7 +49,7 @@ from concurrent.futures import ThreadPoolExecutor  # noqa: E402
 
 CASES = ["hydrostatic", "dambreak", "bem", "sloshing", "channel", "floating", "wavemakers",
          "damping", "interface_depth", "interface", "channel_options", "long_channel",
-         "absorber", "shallow_heights", "second_order"]
+         "absorber", "shallow_heights", "fine_heights", "second_order"]
 
 # Targets (fixed by the validation plan, not by the results).
 HYDRO_BOTTOM_REL_TOL = 0.02
@@ -105,6 +105,8 @@ SETTINGS = {
         "absorber": {"spacing": 0.01, "margin_periods": 4.0, "window_periods": 10},
         # kh = 0.5: a 9 m tank (27k fluid particles), so a shorter window than the absorber's
         "shallow_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4},
+        # the absorber section's kh = 3 runs at half its spacing (6 particles per wave height)
+        "fine_heights": {"spacing": 0.005, "margin_periods": 4.0, "window_periods": 10},
         "second_order": {"spacing": 0.01, "end": 30.0, "margin_periods": 2.0},
         "channel_options": {"end": 10.0, "spacing": 0.01,
                             # a second case (e.g. examples/channel_T0.7_h0.5.yaml) gets only
@@ -127,6 +129,7 @@ SETTINGS = {
         "long_channel": {"end": 10.0, "spacing": 0.025, "margin_periods": 4.0},
         "absorber": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
         "shallow_heights": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
+        "fine_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4},
         "second_order": {"spacing": 0.02, "end": 16.5, "margin_periods": 2.0},
         "channel_options": {"end": 7.0, "spacing": 0.025,
                             "cases": ["examples/channel_T1.0_h0.5.yaml"], "second_rows": [],
@@ -172,6 +175,11 @@ ABSORBER_OPTIONS = [("piston, default zone", "absorber", {}),
 # The same set-up at the bottom of issue 6's kh range for the heights (kh = 0.5).
 SHALLOW_KH = [0.5]
 SHALLOW_ZONE_WAVELENGTHS = 1.0
+# ... and at its top (kh = 3) at a finer spacing, with gauges from near the paddle for the
+# height along the tank (FINE_PROFILE), and the mean current over the array (waves.py --drift).
+FINE_KH = [3.0]
+FINE_GAUGES_FROM = 0.1
+FINE_PROFILE = [0.2, 0.4, 0.6, 0.8, 1.0, 1.2]
 ABSORBER_TARGET_H = 0.03    # the example's Biesel target height [m]
 BIESEL_TOL = 0.05           # issue 6: piston and flap heights within 5 % of the Biesel target
 ABSORBER_KR_MAX = 0.05
@@ -1512,11 +1520,11 @@ def kr_cell(res):
     return f"{100 * res['kr']:.1f} ± {100 * res['kr_uncertainty']:.1f} %"
 
 
-def absorber_table(r, cfg, khs, zone_wavelengths=None):
+def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None):
     """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of
     ABSORBER_OPTIONS (the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
-    returns the report's table (with its commands line) and the (label, kh, kr) points of the
-    runs that could be analysed."""
+    returns the report's table (with its commands line) and, for the runs that could be
+    analysed, (label, kh, kr, outdir, window, period)."""
     jobs = []
     for label, prefix, sets in ABSORBER_OPTIONS:
         for kh in khs:
@@ -1528,6 +1536,7 @@ def absorber_table(r, cfg, khs, zone_wavelengths=None):
                              "gauges.to": a["x_hi"]})
             if zone_wavelengths:
                 run_sets["absorber.length"] = round(zone_wavelengths * a["wavelength"], 3)
+            run_sets.update(extra_sets or {})
             name = f"{prefix}_kh{kh:g}_spacing{cfg['spacing']:g}"
             jobs.append(((label, kh, a), name, run_sets, round(t_end + 0.02, 2)))
     # the longest runs first, so that the jobs share the cores to the end
@@ -1564,7 +1573,7 @@ def absorber_table(r, cfg, khs, zone_wavelengths=None):
                      f"{100 * res['height_decay_per_wavelength']:+.1f} % | "
                      f"{100 * res['residual']:.1f} % | {kr_cell(res)} | {pf(ok)} | "
                      f"{fmt_s(summ['wall_time_s'])} |")
-        plot.append((label, kh, res["kr"]))
+        plot.append((label, kh, res["kr"], outdir, res["window"], a["period"]))
     return lines + commands_lines(results), plot
 
 
@@ -1598,6 +1607,56 @@ def validate_shallow_heights(r):
              "Biesel; kr for information.", ""]
     table, _ = absorber_table(r, cfg, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS)
     return lines + table
+
+
+def validate_fine_heights(r):
+    """Issue 6: piston and flap heights at kh = 3 at a finer spacing than the absorber section's,
+    by its set-up and analysis, with the height of single gauges along the tank."""
+    cfg = SETTINGS[r.mode]["fine_heights"]
+    coarse = SETTINGS[r.mode]["absorber"]["spacing"]
+    kh_list = ", ".join(f"{k:g}" for k in FINE_KH)
+    lines = [f"## Piston and flap heights at kh = {kh_list}, l0 = {cfg['spacing']} m", "",
+             f"The absorber section's kh = {kh_list} runs (`{ABSORBER_CASE}`, h = "
+             f"{ABSORBER_DEPTH:g} m, Biesel target 30 mm, pure MPS, default zone; its analysis "
+             f"over the gauges 0.6 m to one wavelength further, window from the far wall's "
+             f"reflection plus {cfg['margin_periods']:g} periods for {cfg['window_periods']} "
+             f"periods) at l0 = {cfg['spacing']} m instead of {coarse} m: "
+             f"{ABSORBER_TARGET_H / cfg['spacing']:.0f} particles per wave height instead of "
+             f"{ABSORBER_TARGET_H / coarse:.0f}. The gauges start at {FINE_GAUGES_FROM:g} m, so "
+             "that the second table gives the height of single gauges along the tank (the "
+             "harmonic's amplitude over the same window, times 2; incident and reflected waves "
+             "not separated), and the mean current over the array: the fluid particles' mean "
+             "drift by depth between the frames nearest the window's ends, less linear theory's "
+             "Stokes drift, weighted as the wave feels it (`waves.py --drift`, Stewart & Joy "
+             "1974), with the wavenumber linear theory gives on that current (a following current "
+             "lengthens the wave). Target (issue 6): within "
+             f"{100 * BIESEL_TOL:.0f} % of Biesel.", ""]
+    table, plot = absorber_table(r, cfg, FINE_KH, extra_sets={"gauges.from": FINE_GAUGES_FROM})
+    lines += table
+    if plot:
+        lines += ["| wave maker, kh | " + " | ".join(f"H at x = {x:g} m" for x in FINE_PROFILE)
+                  + " | mean current over the array (frames) | k on it vs linear |",
+                  "|---|" + "---:|" * len(FINE_PROFILE) + "---:|---:|"]
+        for label, kh, _, outdir, window, period in plot:
+            x_hi = absorber_case(kh)["x_hi"]
+            try:
+                d = waves.lagrangian_drift(outdir, window[0], window[1], (0.6, x_hi))
+                drift = [f"{1e3 * d['eulerian_current']:+.1f} mm/s ({d['t0']:.1f}-{d['t1']:.1f} s)",
+                         f"{100 * (d['k_current_over_linear'] - 1):+.1f} %"]
+            except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
+                drift = [f"analysis: {e}", "-"]
+            pr = hywave_io.read_probes(outdir)
+            cols = dict((round(gx, 3), n) for gx, n in waves.gauge_columns(pr))
+            m = (pr["t"] >= window[0] - 1e-9) & (pr["t"] <= window[1] + 1e-9)
+            omega = 2 * math.pi / period
+            cells = []
+            for x in FINE_PROFILE:
+                n = cols.get(round(x, 3))
+                cells.append("-" if n is None else
+                             f"{2e3 * abs(complex(*waves.harmonic(pr['t'][m], pr[n][m], omega))):.1f} mm")
+            lines.append(f"| {label}, kh = {kh:g} | " + " | ".join(cells + drift) + " |")
+        lines.append("")
+    return lines
 
 
 def validate_absorber(r, figdir):
@@ -1660,7 +1719,7 @@ def validate_absorber(r, figdir):
     if plot:
         fig, ax = plt.subplots(figsize=(5, 3.2))
         for lab in dict.fromkeys(p[0] for p in plot):
-            pts = [(kh, kr) for l2, kh, kr in plot if l2 == lab]
+            pts = [(p[1], p[2]) for p in plot if p[0] == lab]
             ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=lab)
         ax.axhline(100 * ABSORBER_KR_MAX, color="k", ls="--", lw=0.8, label="target")
         ax.set_xlabel("kh")
@@ -1903,6 +1962,8 @@ def main(argv=None):
                 body += validate_absorber(r, figdir)
             elif name == "shallow_heights":
                 body += validate_shallow_heights(r)
+            elif name == "fine_heights":
+                body += validate_fine_heights(r)
             elif name == "second_order":
                 body += validate_second_order(r, figdir)
         except Exception as e:  # keep the report going; a broken case is a failure
