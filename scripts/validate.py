@@ -1524,7 +1524,7 @@ def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None):
     """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of
     ABSORBER_OPTIONS (the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
     returns the report's table (with its commands line) and, for the runs that could be
-    analysed, (label, kh, kr, outdir, window, period)."""
+    analysed, (label, kh, kr, outdir, window, absorber_case's dict)."""
     jobs = []
     for label, prefix, sets in ABSORBER_OPTIONS:
         for kh in khs:
@@ -1573,7 +1573,7 @@ def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None):
                      f"{100 * res['height_decay_per_wavelength']:+.1f} % | "
                      f"{100 * res['residual']:.1f} % | {kr_cell(res)} | {pf(ok)} | "
                      f"{fmt_s(summ['wall_time_s'])} |")
-        plot.append((label, kh, res["kr"], outdir, res["window"], a["period"]))
+        plot.append((label, kh, res["kr"], outdir, res["window"], a))
     return lines + commands_lines(results), plot
 
 
@@ -1637,23 +1637,20 @@ def validate_fine_heights(r):
         lines += ["| wave maker, kh | " + " | ".join(f"H at x = {x:g} m" for x in FINE_PROFILE)
                   + " | mean current over the array (frames) | k on it vs linear |",
                   "|---|" + "---:|" * len(FINE_PROFILE) + "---:|---:|"]
-        for label, kh, _, outdir, window, period in plot:
-            x_hi = absorber_case(kh)["x_hi"]
+        for label, kh, _, outdir, window, a in plot:
             try:
-                d = waves.lagrangian_drift(outdir, window[0], window[1], (0.6, x_hi))
+                d = waves.lagrangian_drift(outdir, window[0], window[1], (0.6, a["x_hi"]))
                 drift = [f"{1e3 * d['eulerian_current']:+.1f} mm/s ({d['t0']:.1f}-{d['t1']:.1f} s)",
                          f"{100 * (d['k_current_over_linear'] - 1):+.1f} %"]
             except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the table
                 drift = [f"analysis: {e}", "-"]
             pr = hywave_io.read_probes(outdir)
-            cols = dict((round(gx, 3), n) for gx, n in waves.gauge_columns(pr))
+            names = dict((round(gx, 3), n) for gx, n in waves.gauge_columns(pr))
+            cols = [(x, names[round(x, 3)]) for x in FINE_PROFILE if round(x, 3) in names]
             m = (pr["t"] >= window[0] - 1e-9) & (pr["t"] <= window[1] + 1e-9)
-            omega = 2 * math.pi / period
-            cells = []
-            for x in FINE_PROFILE:
-                n = cols.get(round(x, 3))
-                cells.append("-" if n is None else
-                             f"{2e3 * abs(complex(*waves.harmonic(pr['t'][m], pr[n][m], omega))):.1f} mm")
+            amps = dict(zip((x for x, _ in cols),
+                            np.abs(waves.gauge_harmonics(pr, cols, m, 2 * math.pi / a["period"]))))
+            cells = [f"{2e3 * amps[x]:.1f} mm" if x in amps else "-" for x in FINE_PROFILE]
             lines.append(f"| {label}, kh = {kh:g} | " + " | ".join(cells + drift) + " |")
         lines.append("")
     return lines

@@ -247,6 +247,13 @@ def window_mask(probes, cols, window, period):
     return m
 
 
+def gauge_harmonics(probes, cols, mask, omega):
+    """Complex harmonic amplitudes a + ib (harmonic()) at frequency omega of the gauges cols
+    [(x, name), ...] of a probes record over its samples mask: an array, one per gauge."""
+    t = probes["t"][mask]
+    return np.array([complex(*harmonic(t, probes[n][mask], omega)) for _, n in cols])
+
+
 def reflection_array(outdir, x_lo, x_hi, window=None, margin_periods=1.0, fit_k=True):
     """Incident and reflected waves over all gauges of OUTDIR in [x_lo, x_hi], by least squares
     over the array: the multi-gauge form of Goda & Suzuki's two-gauge method (Mansard & Funke
@@ -268,7 +275,7 @@ def reflection_array(outdir, x_lo, x_hi, window=None, margin_periods=1.0, fit_k=
     m = window_mask(pr, cols, window, period)
     omega = 2 * math.pi / period
     xs = np.array([gx for gx, _ in cols])
-    z = np.array([complex(*harmonic(t[m], pr[n][m], omega)) for _, n in cols])
+    z = gauge_harmonics(pr, cols, m, omega)
     res = separate_array(xs, z, dispersion(period, w["depth"], w["g"])["k"], fit_k)
     res.update({"gauges": len(cols), "x_range": [float(xs.min()), float(xs.max())],
                 "span_over_L": float((xs.max() - xs.min()) * res["k"] / (2 * math.pi)),
@@ -378,15 +385,15 @@ def lagrangian_drift(outdir, t0, t1, x_range, dz=0.02):
     cols = array_gauges(pr, x_range[0], x_range[1], 1)
     m = (pr["t"] >= a.time) & (pr["t"] <= b.time)
     omega = 2 * math.pi / w["period"]
-    amp = float(np.mean([abs(complex(*harmonic(pr["t"][m], pr[n][m], omega))) for _, n in cols]))
+    amp = float(np.mean(np.abs(gauge_harmonics(pr, cols, m, omega))))
     out = []
     k = dispersion(w["period"], w["depth"], w["g"])["k"]
     h = w["depth"]
-    current, weight = 0.0, 0.0
-    for lo, hi, u, n in rows:
-        zm = min(0.5 * (lo + hi), 0.0)
-        us = float(stokes_drift(w["period"], h, amp, zm, w["g"]))
-        out.append({"z_lo": lo, "z_hi": hi, "u": u, "count": n, "stokes": us})
+    mids = np.minimum(0.5 * (np.array([r[0] for r in rows]) + np.array([r[1] for r in rows])), 0.0)
+    stokes = stokes_drift(w["period"], h, amp, mids, w["g"])
+    current, any_band = 0.0, False
+    for (lo, hi, u, n), zm, us in zip(rows, mids, stokes):
+        out.append({"z_lo": lo, "z_hi": hi, "u": u, "count": n, "stokes": float(us)})
         if n and lo < 0.0:
             # Stewart & Joy (1974): a weak sheared current U(z) Doppler-shifts the wave as a
             # uniform one of 2k int U cosh(2k(z + h)) dz / sinh(2kh) over the depth (the weight
@@ -394,8 +401,8 @@ def lagrangian_drift(outdir, t0, t1, x_range, dz=0.02):
             # flow) carry no mean current
             wz = 2 * k * math.cosh(2 * k * (zm + h)) / math.sinh(2 * k * h) * (min(hi, 0.0) - lo)
             current += (u - us) * wz
-            weight += wz
-    current = current if weight > 0 else float("nan")
+            any_band = True
+    current = current if any_band else float("nan")
     k_cur = current_wavenumber(w["period"], h, current, w["g"]) if np.isfinite(current) else current
     return {"t0": a.time, "t1": b.time, "x_range": list(x_range), "amplitude": amp,
             "bands": out, "eulerian_current": current, "k_current_over_linear": k_cur / k}
