@@ -101,6 +101,51 @@ class ReflectionArray(unittest.TestCase):
         self.assertLess(abs(np.mean(errs)), 0.5 * bound)
 
 
+class IncidentHistory(unittest.TestCase):
+    """waves.incident_history on a synthetic gauge array: an incident wave whose amplitude grows
+    by 20 % over the record and which loses 3 % per wavelength, with a 5 % reflection (which puts
+    a +-5 % standing pattern on single gauges)."""
+
+    def probes(self, noise=0.0, seed=0):
+        period, depth = 1.028, 0.2
+        k = waves.dispersion(period, depth)["k"] * 0.96
+        alpha = -math.log(0.97) * k / (2 * math.pi)
+        w = 2 * math.pi / period
+        t = np.arange(0.0, 30 * period, 0.02)
+        amp = 0.015 * (1 + 0.2 * t / t[-1])
+        rng = np.random.default_rng(seed)
+        pr, cols = {"t": t}, []
+        for j, x in enumerate(np.arange(0.7, 1.3 + 1e-9, 0.05)):
+            name = f"eta_{j}"
+            pr[name] = (amp * np.exp(-alpha * (x - 1.0)) * np.cos(k * x - w * t)
+                        + 0.05 * 0.015 * np.cos(k * x + w * t + 0.4)
+                        + noise * rng.standard_normal(t.size))
+            cols.append((x, name))
+        return pr, cols, period, complex(k, alpha), lambda tm: 2 * 0.015 * (1 + 0.2 * tm / t[-1])
+
+    def test_follows_the_incident_height(self):
+        pr, cols, period, k, height = self.probes()
+        tm, h = waves.incident_history(pr, cols, period, k)
+        self.assertEqual(len(tm), 29)  # whole periods only
+        np.testing.assert_allclose(h, height(tm), rtol=2e-3)
+        # a single gauge reads the standing pattern of the reflection
+        _, h1 = waves.height_history(pr["t"], pr["eta_0"], period)
+        self.assertGreater(np.max(np.abs(h1 / height(tm) - 1)), 0.02)
+
+    def test_trend_and_its_error(self):
+        slopes, errs = [], []
+        for seed in range(100):
+            pr, cols, period, k, height = self.probes(noise=0.003, seed=seed)
+            tm, h = waves.incident_history(pr, cols, period, k)
+            slope, se = waves.linear_trend(tm, h)
+            slopes.append(slope)
+            errs.append(se)
+        true = 2 * 0.015 * 0.2 / pr["t"][-1]
+        self.assertAlmostEqual(np.mean(slopes) / true, 1.0, delta=0.05)
+        # the stated standard error is the slopes' actual scatter
+        self.assertAlmostEqual(np.std(slopes) / np.mean(errs), 1.0, delta=0.25)
+
+
 class PressureNoise(unittest.TestCase):
     """waves.pressure_residuals: a smooth wave field leaves (almost) nothing; added noise is
     recovered at its RMS."""

@@ -103,8 +103,11 @@ SETTINGS = {
         # the window: from when the wave reflected at the far wall has passed the array, plus
         # 4 periods (the train's front spreads), then 10 periods
         "absorber": {"spacing": 0.01, "margin_periods": 4.0, "window_periods": 10},
-        # kh = 0.5: a 9 m tank (27k fluid particles), so a shorter window than the absorber's
-        "shallow_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4},
+        # kh = 0.5: a 9 m tank (27k fluid particles), so a shorter window than the absorber's;
+        # the flap (-6 % at 0.01 m) again at fine_spacing (48k fluid particles, 1 h 30 min on 2
+        # threads)
+        "shallow_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4,
+                            "fine_spacing": 0.0075},
         # the absorber section's kh = 3 runs at half its spacing (6 particles per wave height)
         "fine_heights": {"spacing": 0.005, "margin_periods": 4.0, "window_periods": 10},
         "second_order": {"spacing": 0.01, "end": 30.0, "margin_periods": 2.0},
@@ -128,7 +131,8 @@ SETTINGS = {
         "interface": {"sloshing_end": 2.5, "spacing": 0.025, "output_interval": 0.02},
         "long_channel": {"end": 10.0, "spacing": 0.025, "margin_periods": 4.0},
         "absorber": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
-        "shallow_heights": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4},
+        "shallow_heights": {"spacing": 0.02, "margin_periods": 2.0, "window_periods": 4,
+                            "fine_spacing": 0.015},
         "fine_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4},
         "second_order": {"spacing": 0.02, "end": 16.5, "margin_periods": 2.0},
         "channel_options": {"end": 7.0, "spacing": 0.025,
@@ -1113,57 +1117,92 @@ def validate_wavemakers(r, figdir):
     """Issue 6: a 60-period piston run with the absorber; is its height steady?"""
     cfg = SETTINGS[r.mode]["wavemakers"]
     case_file = "examples/piston_longrun.yaml"
-    T = 1.028
+    T, depth = 1.028, 0.2
     n = cfg["periods"]
     outdir, summ, cmd = r.run("piston_longrun", case_file, round(n * T + 0.02, 3),
                               {"spacing": cfg["spacing"]})
+    half = n // 2
+    q = half + (n - half) // 2
     lines = ["## Wave makers: a long regular-wave run with the absorber", "",
-             f"`{case_file}`: piston waves, kh = 1 (T = {T} s, h = 0.2 m), Biesel target height "
-             f"30 mm, default absorber over the last 1.5 wavelengths of the 5 m channel, pure MPS "
-             f"at l0 = {cfg['spacing']} m, {n} periods. The height of each period at a gauge is "
-             "twice the amplitude of the best-fitting sinusoid over that period "
-             "(`scripts/waves.py`, `height_history`).", ""]
+             f"`{case_file}`: piston waves, kh = 1 (T = {T} s, h = {depth:g} m), Biesel target "
+             f"height 30 mm, default absorber over the last 1.5 wavelengths of the 5 m channel, "
+             f"pure MPS at l0 = {cfg['spacing']} m, {n} periods. The height of each period at a "
+             "station is the incident wave's over the gauges within half a linear wavelength of "
+             "it (`scripts/waves.py`, `incident_history`): per period, each gauge's harmonic "
+             "amplitude, split by least squares into the incident and the reflected wave with the "
+             f"complex wavenumber that `separate_array` fits over periods {half}-{n}, the incident "
+             "height at the array's middle: it leaves out the reflection's standing pattern and "
+             "averages the single gauges' noise (3 particles per wave height here).", ""]
     lines += run_info_lines("run", outdir, summ, cmd)
     if summ is None or summ.get("status") != "completed":
         return lines + ["**run failed**", ""]
-    half = n // 2
-    q = half + (n - half) // 2
-    rows = [f"| gauge | Biesel target | mean H, periods 10-{half} | mean H, {half}-{q} | mean H, "
-            f"{q}-{n} | change between the last two | trend over the last {n - half} | spread of "
-            "single periods | result |", "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    rows = [f"| station (gauges) | Biesel target | mean H, periods 10-{half} | mean H, {half}-{q} "
+            f"| mean H, {q}-{n} | change between the last two | trend over the last {n - half} "
+            "(standard error) | spread of single periods | result |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    pr = hywave_io.read_probes(outdir)
+    k_lin = waves.dispersion(T, depth)["k"]
+    L = 2 * math.pi / k_lin
+    omega = 2 * math.pi / T
     hist = []
-    for x in (1.0, 2.0):
-        a = waves.steadiness(outdir, x, T, 10, half)
-        b = waves.steadiness(outdir, x, T, half, q)
-        c = waves.steadiness(outdir, x, T, q, n)
-        last = waves.steadiness(outdir, x, T, half, n)
-        m = (last["t"] >= half * T) & (last["t"] < n * T)
-        slope = np.polyfit(last["t"][m] / T, last["H"][m], 1)[0]  # per period
-        trend = slope * (n - half) / last["mean"]
-        change = c["mean"] / b["mean"] - 1
+    # (station, judged): the first, next to the paddle, shows where the heights' changes start
+    for x, judged in ((0.6, False), (1.0, True), (2.0, True)):
+        cols = waves.array_gauges(pr, x - L / 2, x + L / 2, 3)
+        xs = np.array([gx for gx, _ in cols])
+        fit = waves.separate_array(xs, waves.gauge_harmonics(
+            pr, cols, waves.window_mask(pr, cols, (half * T, n * T), T), omega), k_lin)
+        tm, h = waves.incident_history(pr, cols, T, complex(fit["k"], fit["decay_rate"]))
+        p = tm / T
+
+        def mean(a, b):
+            return float(np.mean(h[(p >= a) & (p < b)]))
+        last = (p >= half) & (p < n)
+        slope, se = waves.linear_trend(p[last], h[last])  # per period
+        ml = float(np.mean(h[last]))
+        trend, trend_se = slope * (n - half) / ml, se * (n - half) / ml
+        change = mean(q, n) / mean(half, q) - 1
         ok = abs(change) <= STEADY_TOL and abs(trend) <= STEADY_TOL
-        rows.append(f"| {last['gauge']} (x = {last['x']:.2f} m) | 30.0 mm | {1e3 * a['mean']:.2f} mm | "
-                    f"{1e3 * b['mean']:.2f} mm | {1e3 * c['mean']:.2f} mm | {100 * change:+.1f} % | "
-                    f"{100 * trend:+.1f} % | {100 * last['spread']:.1f} % | {pf(ok)} (change and "
-                    f"trend within {100 * STEADY_TOL:.0f} %) |")
-        hist.append(last)
-    lines += ["Heights are averaged over the 5 gauges within 0.1 m of each station. Steadiness is "
-              "judged on the means of the last two quarters and the linear trend over the last "
-              "half; the spread of single periods (3 particles per wave height here) is given for "
-              "information.", ""]
+        label = f"x = {0.5 * (xs.min() + xs.max()):.2f} m ({len(cols)}, {xs.min():.2f}-{xs.max():.2f} m)"
+        verdict = (f"{pf(ok)} (change and trend within {100 * STEADY_TOL:.0f} %)" if judged
+                   else "information (next to the paddle)")
+        rows.append(f"| {label} | 30.0 mm | {1e3 * mean(10, half):.2f} mm | "
+                    f"{1e3 * mean(half, q):.2f} mm | {1e3 * mean(q, n):.2f} mm | "
+                    f"{100 * change:+.1f} % | {100 * trend:+.1f} % ({100 * trend_se:.1f} %) | "
+                    f"{100 * np.std(h[last]) / ml:.1f} % | {verdict} |")
+        hist.append((label, p, h))
+    lines += ["Steadiness is judged on the means of the last two quarters and the linear trend "
+              "over the last half; the trend's standard error (from the scatter of single periods "
+              "about the line) says how much of it the noise can make.", ""]
     lines += rows + [""]
+    # the same periods' heights from single gauges near x = 2 m, averaged over them (the measure
+    # of this section before the array's)
+    near = [n_ for gx, n_ in waves.gauge_columns(pr) if abs(gx - 2.0) <= 0.1 + 1e-9]
+    single = [waves.height_history(pr["t"], pr[c] - np.mean(pr[c]), T) for c in near]
+    tm1, h1 = single[0][0], np.mean([h for _, h in single], axis=0)
+    m1 = (tm1 >= half * T) & (tm1 < n * T)
+    lines += [f"For comparison, the mean of the {len(near)} single gauges within 0.1 m of x = 2 m "
+              f"scatters by {100 * np.std(h1[m1]) / np.mean(h1[m1]):.1f} % from period to period "
+              f"over periods {half}-{n}.", ""]
+    try:
+        d = waves.lagrangian_drift(outdir, half * T, n * T, (1.0, 2.5))
+        lines += [f"Mean current over x = 1.0-2.5 m between the frames at {d['t0']:.2f} and "
+                  f"{d['t1']:.2f} s (`waves.py --drift`: the particles' mean drift less linear "
+                  f"Stokes drift, weighted as the wave feels it): {1e3 * d['eulerian_current']:+.1f} "
+                  f"mm/s, on which linear theory's wavenumber is "
+                  f"{100 * (d['k_current_over_linear'] - 1):+.1f} % off still water's.", ""]
+    except (Exception, SystemExit) as e:  # noqa: BLE001 - reported in the text
+        lines += [f"Mean current: not measured ({e}).", ""]
     fig, ax = plt.subplots(figsize=(8, 3.5))
-    for h in hist:
-        ax.plot(h["t"] / T, 1e3 * h["H"], "o-", ms=2, lw=0.8, label=f"{h['gauge']}")
+    for label, p, h in hist:
+        ax.plot(p, 1e3 * h, "o-", ms=2, lw=0.8, label=label)
     ax.axhline(30, color="k", ls="--", lw=0.8, label="Biesel target")
     ax.set_xlabel("wave-maker periods")
-    ax.set_ylabel("wave height [mm]")
+    ax.set_ylabel("incident wave height [mm]")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     ax.set_title("Piston waves with the absorber: height per period")
     lines += save_figure(fig, figdir, "piston_longrun_height.png", "wave height per period")
     return lines
-
 
 
 def damping_metrics(outdir, g=9.81, rho=1000.0):
@@ -1520,13 +1559,13 @@ def kr_cell(res):
     return f"{100 * res['kr']:.1f} ± {100 * res['kr_uncertainty']:.1f} %"
 
 
-def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None):
-    """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of
-    ABSORBER_OPTIONS (the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
+def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None, options=None):
+    """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of `options`
+    (default ABSORBER_OPTIONS; the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
     returns the report's table (with its commands line) and, for the runs that could be
     analysed, (label, kh, kr, outdir, window, absorber_case's dict)."""
     jobs = []
-    for label, prefix, sets in ABSORBER_OPTIONS:
+    for label, prefix, sets in options or ABSORBER_OPTIONS:
         for kh in khs:
             a = absorber_case(kh, zone_wavelengths=zone_wavelengths or 1.5)
             t_end = (waves.reflected_arrival(a["setup"], 0.6, cfg["margin_periods"])
@@ -1606,6 +1645,14 @@ def validate_shallow_heights(r):
              f"harmonic fit leaves out. Target (issue 6): within {100 * BIESEL_TOL:.0f} % of "
              "Biesel; kr for information.", ""]
     table, _ = absorber_table(r, cfg, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS)
+    lines += table
+    fine = dict(cfg, spacing=cfg["fine_spacing"])
+    flap = [o for o in ABSORBER_OPTIONS if o[2].get("wavemaker.type") == "flap"]
+    lines += [f"The flap again at l0 = {fine['spacing']} m "
+              f"({ABSORBER_TARGET_H / fine['spacing']:.0f} particles per wave height instead of "
+              f"{ABSORBER_TARGET_H / cfg['spacing']:.0f}), the same tank, zone, window and "
+              "analysis:", ""]
+    table, _ = absorber_table(r, fine, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS, options=flap)
     return lines + table
 
 

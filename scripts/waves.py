@@ -299,25 +299,39 @@ def height_history(t, eta, period):
     return np.array(t_mid), np.array(heights)
 
 
-def steadiness(outdir, x, period, first, last, span=0.1):
-    """Mean wave height over wave-maker periods [first, last) and its relative spread (standard
-    deviation / mean of single periods), from the per-period heights averaged over the gauges
-    within `span` of x (single particle gauges are noisy)."""
-    pr = hywave_io.read_probes(outdir)
-    cols = [(gx, n) for gx, n in gauge_columns(pr) if abs(gx - x) <= span + 1e-9]
-    if not cols:
-        gx, n = min(gauge_columns(pr), key=lambda c: abs(c[0] - x))
-        cols = [(gx, n)]
-    hs = []
-    for gx, n in cols:
-        tm, h = height_history(pr["t"], pr[n] - np.mean(pr[n]), period)
-        hs.append(h)
-    h = np.mean(hs, axis=0)
-    m = (tm >= first * period) & (tm < last * period)
-    label = cols[0][1] if len(cols) == 1 else f"{cols[0][1]}..{cols[-1][1]} ({len(cols)} gauges)"
-    return {"gauge": label, "x": x, "mean": float(np.mean(h[m])),
-            "spread": float(np.std(h[m]) / np.mean(h[m])), "periods": int(np.count_nonzero(m)),
-            "t": tm, "H": h}
+def incident_history(probes, cols, period, k):
+    """Incident wave height of each wave-maker period over a gauge array cols [(x, name), ...]:
+    per period, the gauges' harmonic amplitudes (gauge_harmonics) split into the incident and the
+    reflected wave with the (complex) wavenumber k (separate_waves; k from separate_array over a
+    longer window), the incident amplitude at the array's middle, times 2. Against the height of
+    single gauges it leaves out the reflected wave and averages the gauges' noise over the array.
+    Returns (t_mid, H) arrays."""
+    t = probes["t"]
+    xs = np.array([gx for gx, _ in cols])
+    at_middle = math.exp(-complex(k).imag * 0.5 * (xs.min() + xs.max()))
+    omega = 2.0 * math.pi / period
+    t_mid, heights = [], []
+    t0 = t[0]
+    while t0 + period <= t[-1] + 1e-9:
+        m = (t >= t0 - 1e-9) & (t < t0 + period - 1e-9)
+        for _, n in cols:
+            m &= np.isfinite(probes[n])
+        if np.count_nonzero(m) >= 8:
+            inc, _, _ = separate_waves(xs, gauge_harmonics(probes, cols, m, omega), k)
+            t_mid.append(t0 + 0.5 * period)
+            heights.append(2.0 * abs(inc) * at_middle)
+        t0 += period
+    return np.array(t_mid), np.array(heights)
+
+
+def linear_trend(t, y):
+    """Least-squares line through (t, y): (slope, its standard error from the residuals' scatter,
+    n - 2 degrees of freedom)."""
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    slope, icpt = np.polyfit(t, y, 1)
+    res = y - (slope * t + icpt)
+    se = math.sqrt(np.sum(res ** 2) / (len(t) - 2) / np.sum((t - t.mean()) ** 2))
+    return float(slope), se
 
 
 def stokes_drift(period, depth, amplitude, z, g=9.81):
