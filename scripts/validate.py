@@ -1644,7 +1644,7 @@ def validate_shallow_heights(r):
              "the first-order piston radiates a free second harmonic here (Madsen), which the "
              f"harmonic fit leaves out. Target (issue 6): within {100 * BIESEL_TOL:.0f} % of "
              "Biesel; kr for information.", ""]
-    table, _ = absorber_table(r, cfg, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS)
+    table, plot = absorber_table(r, cfg, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS)
     lines += table
     fine = dict(cfg, spacing=cfg["fine_spacing"])
     flap = [o for o in ABSORBER_OPTIONS if o[2].get("wavemaker.type") == "flap"]
@@ -1652,8 +1652,27 @@ def validate_shallow_heights(r):
               f"({ABSORBER_TARGET_H / fine['spacing']:.0f} particles per wave height instead of "
               f"{ABSORBER_TARGET_H / cfg['spacing']:.0f}), the same tank, zone, window and "
               "analysis:", ""]
-    table, _ = absorber_table(r, fine, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS, options=flap)
-    return lines + table
+    table, fine_plot = absorber_table(r, fine, SHALLOW_KH, SHALLOW_ZONE_WAVELENGTHS, options=flap)
+    lines += table
+    # Where the height goes: the incident height at the array's middle carried back to the
+    # paddle by the array's own fitted decay rate (what the paddle made, against what reached the
+    # array).
+    rows = []
+    for (label, kh, _, outdir, window, a), spacing in ([(p, cfg["spacing"]) for p in plot]
+                                                      + [(p, fine["spacing"]) for p in fine_plot]):
+        res = waves.reflection_array(outdir, 0.6, a["x_hi"], window=tuple(window))
+        mid = 0.5 * (res["x_range"][0] + res["x_range"][1])
+        at_paddle = res["incident"] * math.exp(res["decay_rate"] * mid)
+        rows.append(f"| {label}, l0 = {spacing} m | {2e3 * res['incident']:.1f} mm (x = {mid:.2f} m) "
+                    f"| {100 * res['height_decay_per_wavelength']:+.1f} % | {2e3 * at_paddle:.1f} mm "
+                    f"({100 * (2 * at_paddle / ABSORBER_TARGET_H - 1):+.1f} %) |")
+    if rows:
+        lines += ["Information, not a target: the incident height carried back from the array's "
+                  "middle to the paddle (x = 0) by the decay the array fits, i.e. the height the "
+                  "paddle made, against Biesel's 30 mm:", "",
+                  "| run | incident H at the array's middle | decay per wavelength | at the paddle |",
+                  "|---|---:|---:|---:|"] + rows + [""]
+    return lines
 
 
 def validate_fine_heights(r):
