@@ -104,7 +104,7 @@ SETTINGS = {
         # 4 periods (the train's front spreads), then 10 periods
         "absorber": {"spacing": 0.01, "margin_periods": 4.0, "window_periods": 10},
         # kh = 0.5: a 9 m tank (27k fluid particles), so a shorter window than the absorber's;
-        # the flap (-6 % at 0.01 m) again at fine_spacing (48k fluid particles, 1 h 30 min on 2
+        # the flap (-6 % at 0.01 m) again at fine_spacing (48k fluid particles, 64 min on 2
         # threads)
         "shallow_heights": {"spacing": 0.01, "margin_periods": 2.0, "window_periods": 4,
                             "fine_spacing": 0.0075},
