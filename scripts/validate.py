@@ -1141,16 +1141,13 @@ def validate_wavemakers(r, figdir):
             "(standard error) | spread of single periods | result |",
             "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
     pr = hywave_io.read_probes(outdir)
-    k_lin = waves.dispersion(T, depth)["k"]
-    L = 2 * math.pi / k_lin
-    omega = 2 * math.pi / T
+    L = waves.dispersion(T, depth)["wavelength"]
     hist = []
     # (station, judged): the first, next to the paddle, shows where the heights' changes start
     for x, judged in ((0.6, False), (1.0, True), (2.0, True)):
         cols = waves.array_gauges(pr, x - L / 2, x + L / 2, 3)
         xs = np.array([gx for gx, _ in cols])
-        fit = waves.separate_array(xs, waves.gauge_harmonics(
-            pr, cols, waves.window_mask(pr, cols, (half * T, n * T), T), omega), k_lin)
+        fit = waves.reflection_array(outdir, x - L / 2, x + L / 2, window=(half * T, n * T))
         tm, h = waves.incident_history(pr, cols, T, complex(fit["k"], fit["decay_rate"]))
         p = tm / T
 
@@ -1563,7 +1560,7 @@ def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None, options=
     """Runs (or reuses) piston_reflection at each kh of `khs` for each wave maker of `options`
     (default ABSORBER_OPTIONS; the zone `zone_wavelengths` long, or the default 1.5 wavelengths) and
     returns the report's table (with its commands line) and, for the runs that could be
-    analysed, (label, kh, kr, outdir, window, absorber_case's dict)."""
+    analysed, (label, kh, outdir, absorber_case's dict, reflection_array's result)."""
     jobs = []
     for label, prefix, sets in options or ABSORBER_OPTIONS:
         for kh in khs:
@@ -1612,7 +1609,7 @@ def absorber_table(r, cfg, khs, zone_wavelengths=None, extra_sets=None, options=
                      f"{100 * res['height_decay_per_wavelength']:+.1f} % | "
                      f"{100 * res['residual']:.1f} % | {kr_cell(res)} | {pf(ok)} | "
                      f"{fmt_s(summ['wall_time_s'])} |")
-        plot.append((label, kh, res["kr"], outdir, res["window"], a))
+        plot.append((label, kh, outdir, a, res))
     return lines + commands_lines(results), plot
 
 
@@ -1658,9 +1655,8 @@ def validate_shallow_heights(r):
     # paddle by the array's own fitted decay rate (what the paddle made, against what reached the
     # array).
     rows = []
-    for (label, kh, _, outdir, window, a), spacing in ([(p, cfg["spacing"]) for p in plot]
-                                                      + [(p, fine["spacing"]) for p in fine_plot]):
-        res = waves.reflection_array(outdir, 0.6, a["x_hi"], window=tuple(window))
+    for (label, _, _, _, res), spacing in ([(p, cfg["spacing"]) for p in plot]
+                                           + [(p, fine["spacing"]) for p in fine_plot]):
         mid = 0.5 * (res["x_range"][0] + res["x_range"][1])
         at_paddle = res["incident"] * math.exp(res["decay_rate"] * mid)
         rows.append(f"| {label}, l0 = {spacing} m | {2e3 * res['incident']:.1f} mm (x = {mid:.2f} m) "
@@ -1703,7 +1699,8 @@ def validate_fine_heights(r):
         lines += ["| wave maker, kh | " + " | ".join(f"H at x = {x:g} m" for x in FINE_PROFILE)
                   + " | mean current over the array (frames) | k on it vs linear |",
                   "|---|" + "---:|" * len(FINE_PROFILE) + "---:|---:|"]
-        for label, kh, _, outdir, window, a in plot:
+        for label, kh, outdir, a, res in plot:
+            window = res["window"]
             try:
                 d = waves.lagrangian_drift(outdir, window[0], window[1], (0.6, a["x_hi"]))
                 drift = [f"{1e3 * d['eulerian_current']:+.1f} mm/s ({d['t0']:.1f}-{d['t1']:.1f} s)",
@@ -1782,7 +1779,7 @@ def validate_absorber(r, figdir):
     if plot:
         fig, ax = plt.subplots(figsize=(5, 3.2))
         for lab in dict.fromkeys(p[0] for p in plot):
-            pts = [(p[1], p[2]) for p in plot if p[0] == lab]
+            pts = [(kh, res["kr"]) for l2, kh, _, _, res in plot if l2 == lab]
             ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=lab)
         ax.axhline(100 * ABSORBER_KR_MAX, color="k", ls="--", lw=0.8, label="target")
         ax.set_xlabel("kh")

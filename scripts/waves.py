@@ -306,16 +306,15 @@ def incident_history(probes, cols, period, k):
     longer window), the incident amplitude at the array's middle, times 2. Against the height of
     single gauges it leaves out the reflected wave and averages the gauges' noise over the array.
     Returns (t_mid, H) arrays."""
-    t = probes["t"]
     xs = np.array([gx for gx, _ in cols])
     at_middle = math.exp(-complex(k).imag * 0.5 * (xs.min() + xs.max()))
+    finite = np.logical_and.reduce([np.isfinite(probes[n]) for _, n in cols])
     omega = 2.0 * math.pi / period
     t_mid, heights = [], []
+    t = probes["t"]
     t0 = t[0]
     while t0 + period <= t[-1] + 1e-9:
-        m = (t >= t0 - 1e-9) & (t < t0 + period - 1e-9)
-        for _, n in cols:
-            m &= np.isfinite(probes[n])
+        m = finite & (t >= t0 - 1e-9) & (t < t0 + period - 1e-9)
         if np.count_nonzero(m) >= 8:
             inc, _, _ = separate_waves(xs, gauge_harmonics(probes, cols, m, omega), k)
             t_mid.append(t0 + 0.5 * period)
@@ -403,7 +402,7 @@ def lagrangian_drift(outdir, t0, t1, x_range, dz=0.02):
     out = []
     k = dispersion(w["period"], w["depth"], w["g"])["k"]
     h = w["depth"]
-    mids = np.minimum(0.5 * (np.array([r[0] for r in rows]) + np.array([r[1] for r in rows])), 0.0)
+    mids = np.minimum([0.5 * (lo + hi) for lo, hi, _, _ in rows], 0.0)
     stokes = stokes_drift(w["period"], h, amp, mids, w["g"])
     current, any_band = 0.0, False
     for (lo, hi, u, n), zm, us in zip(rows, mids, stokes):
